@@ -1,0 +1,204 @@
+r"""Cancellation-free antiderivatives behind the closed-form velocity profiles.
+
+Plane shear (Sect. 4 of the paper) is written here in terms of the *reduced
+friction* of a material point,
+
+.. math::
+
+    \rho = \frac{\mu - \mu_s}{\mu_2 - \mu_s} \in [0, 1)
+    \quad\text{(full law)}, \qquad
+    \frac{I}{I_0} = \frac{\rho}{1 - \rho} \;\text{(full)},\quad
+    \frac{I}{I_0} = \rho \;\text{(linear)},
+
+with :math:`\kappa = (\mu_2-\mu_s)/\mu_s` and :math:`w = \sqrt{1+\kappa\rho}`.
+Because the shear stress is uniform, :math:`\mu = k_1/P^*`, so moving along
+:math:`y^*` is moving along :math:`\rho`; the change of variable turns the
+integral of the shear rate (Eq. 12) into
+
+.. math::
+
+    \alpha\,\varepsilon\,u^*(y^*) = I_0\,\kappa\,(k_1/\mu_s)^{3/2}
+    \bigl[H(\rho(y^*)) - H(\rho_b)\bigr],\qquad
+    H(\rho) = \int_0^\rho h(r)\,dr,\quad h(r) = \frac{I(r)/I_0}{(1+\kappa r)^{5/2}}.
+
+For the full law
+
+.. math::
+
+    H = \frac{2}{\kappa}\Bigl[(w-1)^2\frac{2w+1}{3b^2w^3} - \frac{w-1}{b^4 w}
+        + \frac{\kappa}{2b^5}\ln\frac{(b+w)(b-1)}{(b-w)(b+1)}\Bigr],
+    \qquad b = \sqrt{1+\kappa} = \sqrt{\mu_2/\mu_s},
+
+which is Eq. (13) of the paper rewritten (its three terms are the
+:math:`s^3`, :math:`s` and logarithmic terms of Eq. 13). Written this way the
+two first-order terms cancel for small :math:`\rho`; the equivalent form
+
+.. math::
+
+    H = \frac{2}{\kappa}\Bigl[(w-1)^2\Bigl(\frac{2w+1}{3b^2w^3}
+        + \frac{1}{b^3 w (b-w)}\Bigr) + \frac{\kappa}{2b^5}\,
+        \mathrm{log1pmx}(z)\Bigr],\qquad z = \frac{2b(w-1)}{(b-w)(b+1)},
+
+has only positive rational terms and a small negative :math:`\log(1+z)-z`, so
+it is used for :math:`z<0.1` and the first one above. For the linear law
+:math:`H = 2\rho^2(2w+1)/(3w^3(w+1)^2)` exactly, with no cancellation at all.
+
+:math:`1-\rho` is always carried separately (argument ``rho_c``) because near
+:math:`\mu \to \mu_2` it is far smaller than the rounding error of
+:math:`\rho` itself.
+
+Differences :math:`H(b)-H(a)` are taken from the closed form when the interval
+is wide enough that the subtraction loses at most a factor 1000 of precision
+(:math:`(b-a)\,h(b) > 10^{-3} H(b)`); narrower intervals (for instance
+:math:`\varepsilon\Lambda \to 0`) are integrated by 12-point Gauss-Legendre,
+which is exact to rounding there because such an interval is much shorter than
+its distance to the poles of :math:`h` (at :math:`r=1` and :math:`r=-1/\kappa`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.polynomial.legendre import leggauss
+
+_NODES, _WEIGHTS = leggauss(12)
+GL_NODES = 0.5 * (_NODES + 1.0)  # on [0, 1]
+GL_WEIGHTS = 0.5 * _WEIGHTS  # sum to 1: the rule gives the mean value
+_GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
+
+# log(1+z) - z = -z**2/(2+z) + 2*(atanh(t) - t) with t = z/(2+z); the bracket is
+# the odd series sum_k t**(2k+1)/(2k+1), k >= 1. It is only needed for
+# 0 <= z <= _Z_SWITCH = 0.1, where t <= 0.048 and 7 terms reach rounding
+# (t**14 < 1e-18 relative to the first term).
+_Z_SWITCH = 0.1
+_ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
+
+
+def _log1pmx(z):
+    """log(1 + z) - z for 0 <= z <= 0.1, accurate to rounding (scalar or array)."""
+    t = z / (2.0 + z)
+    t2 = t * t
+    acc = 0.0 * t
+    for c in reversed(_ATANH_TAIL):
+        acc = acc * t2 + c
+    return -z * z / (2.0 + z) + 2.0 * t * t2 * acc
+
+
+class ScalarMath:
+    """Float namespace: same formulas, Python floats, no numpy overhead."""
+
+    sqrt = staticmethod(math.sqrt)
+    log = staticmethod(math.log)
+    exp = staticmethod(math.exp)
+    log1p = staticmethod(math.log1p)
+
+    log1pmx = staticmethod(_log1pmx)
+
+    @staticmethod
+    def where(cond, a, b):
+        return a if cond else b
+
+
+class ArrayMath:
+    """ndarray namespace."""
+
+    sqrt = staticmethod(np.sqrt)
+    log = staticmethod(np.log)
+    exp = staticmethod(np.exp)
+    log1p = staticmethod(np.log1p)
+    log1pmx = staticmethod(_log1pmx)
+    where = staticmethod(np.where)
+
+
+def reduced_inertia(rho, rho_c, law):
+    """I / I0 as a function of the reduced friction."""
+    return rho / rho_c if law == "full" else rho
+
+
+def integrand(rho, rho_c, kappa, law, xp):
+    """h(rho) = (I/I0) / (1 + kappa*rho)**(5/2)."""
+    w2 = 1.0 + kappa * rho
+    w = xp.sqrt(w2)
+    return reduced_inertia(rho, rho_c, law) / (w2 * w2 * w)
+
+
+def antiderivative(rho, rho_c, kappa, law, xp):
+    """H(rho) = integral of h from 0 to rho, evaluated without cancellation."""
+    w2 = 1.0 + kappa * rho
+    w = xp.sqrt(w2)
+    wm1 = kappa * rho / (w + 1.0)  # w - 1
+    if law == "linear":
+        return 2.0 * rho * rho * (2.0 * w + 1.0) / (3.0 * w2 * w * (w + 1.0) ** 2)
+    b2 = 1.0 + kappa
+    b = math.sqrt(b2)
+    bmw = kappa * rho_c / (b + w)  # b - w, from 1 - rho
+    z = 2.0 * b * wm1 / (bmw * (b + 1.0))
+    cubic = wm1 * wm1 * (2.0 * w + 1.0) / (3.0 * b2 * w2 * w)
+    c_log = kappa / (2.0 * b2 * b2 * b)
+    small = z < _Z_SWITCH
+    if xp is ScalarMath:
+        if small:
+            inner = cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * xp.log1pmx(z)
+        else:
+            inner = cubic - wm1 / (b2 * b2 * w) + c_log * xp.log1p(z)
+    elif small.all():
+        inner = cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * _log1pmx(z)
+    elif not small.any():
+        inner = cubic - wm1 / (b2 * b2 * w) + c_log * np.log1p(z)
+    else:
+        z_small = np.where(small, z, 0.0)
+        z_large = np.where(small, 1.0, z)
+        inner = np.where(
+            small,
+            cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * _log1pmx(z_small),
+            cubic - wm1 / (b2 * b2 * w) + c_log * np.log1p(z_large),
+        )
+    return (2.0 / kappa) * inner
+
+
+#: Closed-form differences H(b) - H(a) are used when they lose at most a factor
+#: 1/_WIDE of precision, i.e. when (b - a) h(b) >= _WIDE H(b); narrower intervals
+#: are integrated by Gauss-Legendre, whose 12 nodes are then exact to rounding
+#: because such an interval is much shorter than its distance to the poles of h.
+_WIDE = 1e-3
+
+
+def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
+    """(H(b) - H(a)) / (b - a), the mean of h over [a, b] (b >= a).
+
+    ``a`` may be a scalar while ``b`` is an array (one lower limit, many upper
+    limits), as for a velocity profile that starts at the bottom of the flow.
+    Equal limits give h(a).
+    """
+    if xp is ScalarMath:
+        width = b - a
+        Hb = antiderivative(b, b_c, kappa, law, xp)
+        if width * integrand(b, b_c, kappa, law, xp) > _WIDE * Hb:
+            return (Hb - antiderivative(a, a_c, kappa, law, xp)) / width
+        return math.fsum(
+            wt * integrand(a + width * x, a_c - width * x, kappa, law, xp)
+            for x, wt in _GL_PAIRS
+        )
+
+    b = np.asarray(b, dtype=float)
+    b_c = np.broadcast_to(np.asarray(b_c, dtype=float), b.shape)
+    a_arr = np.broadcast_to(np.asarray(a, dtype=float), b.shape)
+    a_c_arr = np.broadcast_to(np.asarray(a_c, dtype=float), b.shape)
+    width = b - a_arr
+    Hb = antiderivative(b, b_c, kappa, law, xp)
+    wide = width * integrand(b, b_c, kappa, law, xp) > _WIDE * Hb
+    out = np.empty(b.shape)
+    if np.any(wide):
+        if np.ndim(a) == 0 and np.ndim(a_c) == 0:  # one lower limit: H(a) once
+            Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
+        else:
+            Ha = antiderivative(a_arr[wide], a_c_arr[wide], kappa, law, xp)
+        out[wide] = (Hb[wide] - Ha) / width[wide]
+    narrow = ~wide
+    if np.any(narrow):
+        lo, lo_c, w = a_arr[narrow], a_c_arr[narrow], width[narrow]
+        r = lo[:, None] + w[:, None] * GL_NODES
+        r_c = lo_c[:, None] - w[:, None] * GL_NODES
+        out[narrow] = integrand(r, r_c, kappa, law, xp) @ GL_WEIGHTS
+    return out

@@ -1,0 +1,316 @@
+r"""Critical height :math:`\Lambda_{critical}` of plane shear with gravity (Sect. 4.3-4.4).
+
+Above a depth :math:`\Lambda_{critical}\,d` below the moving plate the stress
+ratio :math:`\tau/P` falls below :math:`\mu_s` and the material is static.
+
+The exact value follows from the localised solution alone: with the yield
+point at the bottom of the flowing layer, :math:`k_1 = \mu_s P^*(y_c)`, and the
+top friction is :math:`\mu_{top} = k_1 = \mu_s (1 + \varepsilon\Lambda_{critical})`.
+Writing :math:`\rho_{top} = (\mu_{top}-\mu_s)/(\mu_2-\mu_s)`, so that
+:math:`\varepsilon\Lambda_{critical} = \kappa\,\rho_{top}`, the condition
+:math:`u^*(1) = 1` on the closed-form velocity (Eq. 13) reads
+
+.. math::
+
+    \alpha\,\varepsilon = I_0\,\kappa\,(1+\kappa\rho_{top})^{3/2} H(\rho_{top}),
+
+a single equation in :math:`\rho_{top}` whose right-hand side is increasing
+(see :mod:`muI_core._kernels` for :math:`H`). Hence
+:math:`\Lambda_{critical} = G(\alpha\varepsilon)/\varepsilon`: the critical height
+depends on :math:`\alpha` and :math:`\varepsilon` only through their product
+and a prefactor. As :math:`\alpha\varepsilon \to 0`, :math:`H \approx \rho^2/2`
+gives :math:`\Lambda_{critical} \to \sqrt{2\kappa/I_0}\,\sqrt{\alpha/\varepsilon}`;
+for the full law :math:`\Lambda_{critical} < \kappa/\varepsilon` always (the
+top friction cannot exceed :math:`\mu_2`).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+from scipy.interpolate import CubicHermiteSpline
+from scipy.special import expit
+
+from . import _kernels as K
+from . import _validation as v
+from .errors import ParameterError
+from .rheology import GLASS_BEADS, Rheology
+
+__all__ = ["lambda_critical", "lambda_critical_approx", "APPROXIMATIONS"]
+
+# alpha*epsilon below this: the asymptote sqrt(2 X/(I0 kappa)) is exact to rounding
+# (the first correction is O(sqrt(X)) relative), and H(rho) would underflow.
+_TINY_X = 1e-40
+_THETA_MAX = 700.0  # exp(-700) ~ 1e-304: beyond, 1 - rho_top is not representable
+_THETA_MIN = -340.0
+
+
+def _unpack(theta, law, xp):
+    """Reduced top friction rho, its complement 1 - rho and d rho / d theta."""
+    if law == "full":
+        if xp is K.ScalarMath:
+            rho = 1.0 / (1.0 + math.exp(-theta))
+            rho_c = 1.0 / (1.0 + math.exp(theta))
+        else:
+            rho, rho_c = expit(theta), expit(-theta)
+        return rho, rho_c, rho * rho_c
+    rho = xp.exp(theta)
+    return rho, 1.0 + 0.0 * rho, rho
+
+
+def _residual(theta, log_x, kappa, I0, law, xp):
+    """g = ln(I0 kappa (1+kappa rho)^{3/2} H(rho)) - ln(alpha eps) and dg/dtheta."""
+    rho, rho_c, jac = _unpack(theta, law, xp)
+    w2 = 1.0 + kappa * rho
+    H = K.antiderivative(rho, rho_c, kappa, law, xp)
+    h = K.integrand(rho, rho_c, kappa, law, xp)
+    g = math.log(I0 * kappa) + 1.5 * xp.log(w2) + xp.log(H) - log_x
+    dg = jac * (1.5 * kappa / w2 + h / H)
+    return g, dg, rho, rho_c
+
+
+def _initial_theta(x, kappa, I0, law, xp):
+    rho_small = xp.sqrt(2.0 * x / (I0 * kappa))
+    if law == "linear":
+        return xp.log(rho_small)
+    # full law: small-X asymptote, or ln(1/(1-rho)) ~ X (1+kappa) / (I0 kappa) for large X
+    large = x * (1.0 + kappa) / (I0 * kappa)
+    if xp is K.ScalarMath:
+        r = min(rho_small, 0.5)
+        return max(math.log(r / (1.0 - r)), large - 1.0)
+    r = np.minimum(rho_small, 0.5)
+    return np.maximum(np.log(r / (1.0 - r)), large - 1.0)
+
+
+def top_reduced_friction_scalar(x: float, rheology: Rheology):
+    """(rho_top, 1 - rho_top) of the critical layer for alpha*epsilon = x > 0."""
+    kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
+    if x < _TINY_X:
+        rho = math.sqrt(2.0 * x / (I0 * kappa))
+        return rho, 1.0 - rho
+    log_x = math.log(x)
+    lo, hi = _THETA_MIN, (_THETA_MAX if law == "full" else 700.0)
+    theta = min(max(_initial_theta(x, kappa, I0, law, K.ScalarMath), lo), hi)
+    for _ in range(200):
+        g, dg, rho, rho_c = _residual(theta, log_x, kappa, I0, law, K.ScalarMath)
+        if g < 0.0:
+            lo = theta
+        else:
+            hi = theta
+        step = g / dg
+        new = theta - step
+        inside = lo <= new <= hi
+        if not inside:
+            new = 0.5 * (lo + hi)
+        converged = inside and abs(step) <= 1e-9 * max(1.0, abs(theta))
+        theta = new
+        if converged or hi - lo <= 4e-16 * max(1.0, abs(hi)):
+            break
+    rho, rho_c, _ = _unpack(theta, law, K.ScalarMath)
+    return rho, rho_c
+
+
+def _newton_array(theta, log_x, kappa, I0, law):
+    """Safeguarded Newton on every entry of theta (in place); bisection fallback.
+
+    The residual is increasing in theta, so each iterate that is not inside
+    the running bracket [lo, hi] is replaced by the bisection point. An entry
+    stops once its Newton step is below 1e-9 (after taking it): with
+    quadratic convergence the remaining error is then far below rounding.
+    """
+    lo = np.full(theta.shape, _THETA_MIN)
+    hi = np.full(theta.shape, _THETA_MAX)
+    active = np.arange(theta.size)
+    for _ in range(300):
+        th = theta[active]
+        g, dg, _, _ = _residual(th, log_x[active], kappa, I0, law, K.ArrayMath)
+        neg = g < 0.0
+        lo_i = np.where(neg, th, lo[active])
+        hi_i = np.where(neg, hi[active], th)
+        step = g / dg
+        new = th - step
+        outside = ~((lo_i <= new) & (new <= hi_i))
+        new = np.where(outside, 0.5 * (lo_i + hi_i), new)
+        done = (~outside & (np.abs(step) <= 1e-9 * np.maximum(1.0, np.abs(th)))) | (
+            hi_i - lo_i <= 4e-16 * np.maximum(1.0, np.abs(hi_i)))
+        theta[active], lo[active], hi[active] = new, lo_i, hi_i
+        active = active[~done]
+        if active.size == 0:
+            break
+    return theta
+
+
+@functools.lru_cache(maxsize=32)
+def _theta_spline(rheology: Rheology):
+    """Cubic Hermite table of the root theta*(ln(alpha*eps)), for initial guesses.
+
+    Nodes every 0.05 in ln X; the slopes are exact (d theta / d ln X = 1 / g').
+    Built once per rheology in a few milliseconds; accurate to ~1e-7, so a
+    single Newton step reaches rounding.
+    """
+    kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
+    top = 700.0 * I0 * kappa / (1.0 + kappa) if law == "full" else 1e300
+    log_x = np.arange(math.log(_TINY_X), math.log(top), 0.05)
+    theta = np.clip(_initial_theta(np.exp(log_x), kappa, I0, law, K.ArrayMath),
+                    _THETA_MIN, _THETA_MAX)
+    theta = _newton_array(theta, log_x, kappa, I0, law)
+    _, dg, _, _ = _residual(theta, log_x, kappa, I0, law, K.ArrayMath)
+    return CubicHermiteSpline(log_x, theta, 1.0 / dg, extrapolate=False), log_x[0], log_x[-1]
+
+
+def _top_reduced_friction_array(x: np.ndarray, rheology: Rheology):
+    kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
+    xs = np.maximum(x, _TINY_X)
+    log_x = np.log(xs)
+    spline, first, last = _theta_spline(rheology)
+    inside = (log_x >= first) & (log_x <= last)
+    theta = np.clip(_initial_theta(xs, kappa, I0, law, K.ArrayMath), _THETA_MIN, _THETA_MAX)
+    theta[inside] = spline(log_x[inside])
+    theta = _newton_array(theta, log_x, kappa, I0, law)
+    rho, rho_c, _ = _unpack(theta, law, K.ArrayMath)
+    tiny = x < _TINY_X
+    if np.any(tiny):
+        rho = np.where(tiny, np.sqrt(2.0 * x / (I0 * kappa)), rho)
+    return rho, rho_c
+
+
+def _validated_pair(alpha, epsilon):
+    scalar = np.ndim(alpha) == 0 and np.ndim(epsilon) == 0
+    if scalar:
+        return True, v.positive("alpha", alpha), v.positive("epsilon", epsilon, allow_zero=True)
+    a = v.positive_array("alpha", alpha)
+    e = v.positive_array("epsilon", epsilon, allow_zero=True)
+    try:
+        a, e = np.broadcast_arrays(a, e)
+    except ValueError:
+        raise ParameterError(
+            "alpha, epsilon", (np.shape(alpha), np.shape(epsilon)), "shapes that broadcast together"
+        ) from None
+    return False, a, e
+
+
+def lambda_critical(alpha, epsilon, rheology: Rheology = GLASS_BEADS):
+    r"""Thickness of the sheared layer over a deep static bed, in grain diameters.
+
+    Parameters
+    ----------
+    alpha : float or array_like
+        Dimensionless plate velocity :math:`\alpha = U_0/\sqrt{P_0/\rho_s}` [-], > 0.
+    epsilon : float or array_like
+        Dimensionless weight :math:`\varepsilon = \rho g d / P_0` [-], >= 0.
+    rheology : Rheology, optional
+        Material and friction law (default: glass beads, full law).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\Lambda_{critical} = H_{critical}/d` [-]. A plane-shear cell
+        deeper than this flows only in its top :math:`\Lambda_{critical}` grain
+        diameters. ``inf`` where ``epsilon == 0`` (without gravity the stress
+        ratio is uniform and the whole gap always flows). Scalars in give a
+        float; arrays broadcast (numpy rules) and give an ndarray.
+
+    Notes
+    -----
+    Solves the top-plate condition of the localised solution (Sect. 4.2,
+    Eq. 13 with :math:`\tau/P = \mu_s` at the bottom of the layer) for the top
+    friction by safeguarded Newton iteration on the logit of the reduced
+    friction, bracketed so that it always converges; the paper instead
+    bisects on :math:`\Lambda`. See the module docstring for the equation and
+    the exact scaling :math:`\Lambda_{critical} = G(\alpha\varepsilon)/\varepsilon`.
+
+    Examples
+    --------
+    >>> round(lambda_critical(0.01, 0.01), 4)   # the paper's A = 2.2 (Eq. 22)
+    2.1963
+    >>> lambda_critical(0.01, 0.0)
+    inf
+    >>> lambda_critical([1e-3, 1e-2, 1e-1], 0.01).shape
+    (3,)
+    """
+    scalar, a, e = _validated_pair(alpha, epsilon)
+    kappa = rheology.kappa
+    if scalar:
+        if e == 0.0:
+            return math.inf
+        rho, _ = top_reduced_friction_scalar(a * e, rheology)
+        return kappa * rho / e
+    out = np.full(a.shape, np.inf)
+    grav = e > 0.0
+    if np.any(grav):
+        rho, _ = _top_reduced_friction_array(a[grav] * e[grav], rheology)
+        out[grav] = kappa * rho / e[grav]
+    return out
+
+
+def _approx_fit(a, e, r, A):
+    return A * np.sqrt(a / e)
+
+
+def _approx_simplified(a, e, r, A):
+    return np.sqrt((r.mu_2 - r.mu_s) / (r.mu_s * r.I0)) * np.sqrt(a / e)
+
+
+def _approx_second_order(a, e, r, A):
+    zeta = a * e * r.mu_s / (4.0 * r.I0 * (r.mu_2 - r.mu_s))
+    # sqrt(1+z) - sqrt(z) = 1 / (sqrt(1+z) + sqrt(z)): no cancellation for large z
+    return _approx_simplified(a, e, r, A) / (np.sqrt(1.0 + zeta) + np.sqrt(zeta))
+
+
+def _approx_asymptotic(a, e, r, A):
+    return np.sqrt(2.0 * (r.mu_2 - r.mu_s) / (r.mu_s * r.I0)) * np.sqrt(a / e)
+
+
+#: Approximations of Lambda_critical: name -> (function, description).
+APPROXIMATIONS = {
+    "fit": (_approx_fit,
+            "A sqrt(alpha/epsilon), A = 2.2 fitted at alpha = epsilon = 1e-2 (Eq. 22)"),
+    "simplified": (_approx_simplified,
+                   "sqrt((mu_2-mu_s)/(mu_s I0)) sqrt(alpha/epsilon), linear shear (Eq. 24)"),
+    "second_order": (_approx_second_order, "positive root of Eq. 21, i.e. Eq. 23"),
+    "asymptotic": (_approx_asymptotic,
+                   "sqrt(2 (mu_2-mu_s)/(mu_s I0)) sqrt(alpha/epsilon): exact as alpha*eps -> 0"),
+}
+
+
+def lambda_critical_approx(alpha, epsilon, rheology: Rheology = GLASS_BEADS,
+                           method: str = "fit", A: float = 2.2):
+    r"""Approximate critical heights of Sect. 4.4, for comparison with the exact one.
+
+    Parameters
+    ----------
+    alpha, epsilon : float or array_like
+        As in :func:`lambda_critical` (here ``epsilon > 0``).
+    rheology : Rheology, optional
+    method : {"fit", "simplified", "second_order", "asymptotic"}
+        ``"fit"``: :math:`A\sqrt{\alpha/\varepsilon}` (Eq. 22);
+        ``"simplified"``: :math:`\sqrt{(\mu_2-\mu_s)/(\mu_s I_0)}\sqrt{\alpha/\varepsilon}`
+        (Eq. 24, 1.57 for glass beads); ``"second_order"``: Eq. 23;
+        ``"asymptotic"``: :math:`\sqrt{2(\mu_2-\mu_s)/(\mu_s I_0)}\sqrt{\alpha/\varepsilon}`,
+        the exact limit of :func:`lambda_critical` for :math:`\alpha\varepsilon\to 0`
+        (2.216 for glass beads; not in the paper).
+    A : float, optional
+        Prefactor of ``"fit"`` [-] (paper: 2.2).
+
+    Returns
+    -------
+    float or ndarray
+        Approximate :math:`\Lambda_{critical}` [-].
+
+    Examples
+    --------
+    >>> round(lambda_critical_approx(1.0, 1.0, method="simplified"), 3)   # paper: 1.57
+    1.567
+    >>> round(lambda_critical_approx(1.0, 1.0, method="asymptotic"), 3)
+    2.216
+    """
+    if method not in APPROXIMATIONS:
+        raise ParameterError("method", method, "one of " + ", ".join(map(repr, APPROXIMATIONS)))
+    A = v.positive("A", A)
+    scalar, a, e = _validated_pair(alpha, epsilon)
+    if (scalar and e == 0.0) or (not scalar and np.any(e == 0.0)):
+        raise ParameterError("epsilon", 0.0, "epsilon > 0 (the approximations diverge at 0)")
+    out = APPROXIMATIONS[method][0](np.asarray(a), np.asarray(e), rheology, A)
+    return float(out) if scalar else out

@@ -1,0 +1,222 @@
+r"""Conversions between SI quantities and the paper's dimensionless numbers.
+
+Plane shear (Sect. 4.1): :math:`\Lambda = H/d`,
+:math:`\alpha = U_0/\sqrt{P_0/\rho_s}`, :math:`\varepsilon = \rho g d/P_0` with the
+bulk density :math:`\rho = \Phi\rho_s`. Channel (Sect. 5.1): :math:`\Lambda = H/d`,
+:math:`\beta = \sqrt{-KH/P_0}`, velocity scale :math:`\sqrt{-KH/\rho_s}`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _validation as v
+from .errors import ParameterError
+
+__all__ = [
+    "ShearNumbers",
+    "ChannelNumbers",
+    "shear_numbers",
+    "channel_numbers",
+    "channel_velocity_scale",
+    "plane_shear_si",
+    "poiseuille_si",
+]
+
+
+class ShearNumbers(NamedTuple):
+    """Dimensionless numbers of plane shear: Lambda, alpha, epsilon [-]."""
+
+    Lambda: float
+    alpha: float
+    epsilon: float
+
+
+class ChannelNumbers(NamedTuple):
+    """Dimensionless numbers of channel flow: Lambda, beta [-]."""
+
+    Lambda: float
+    beta: float
+
+
+def shear_numbers(U0, P0, H, d, rho_s, phi=0.6, g=9.81) -> ShearNumbers:
+    r"""Dimensionless numbers of a plane-shear cell from SI quantities.
+
+    Parameters
+    ----------
+    U0 : float
+        Velocity of the top plate [m/s], > 0.
+    P0 : float
+        Normal stress applied by the top plate [Pa], > 0.
+    H : float
+        Gap between the plates [m], > 0.
+    d : float
+        Grain diameter [m], > 0.
+    rho_s : float
+        Density of the grains [kg/m^3], > 0.
+    phi : float, optional
+        Packing fraction [-], 0 < phi <= 1; the bulk density is ``phi * rho_s``.
+    g : float, optional
+        Gravitational acceleration [m/s^2], >= 0 (0 switches gravity off).
+
+    Returns
+    -------
+    ShearNumbers
+        ``Lambda = H/d``, ``alpha = U0/sqrt(P0/rho_s)``, ``epsilon = phi rho_s g d/P0``.
+
+    Examples
+    --------
+    Sect. 4.3 of the paper (rho = 1500 kg/m^3 is the bulk density, so
+    rho_s = 1500/0.6): the definitions give epsilon = 0.0074 and
+    alpha = 0.16, where the paper prints epsilon = 0.15 and alpha = 0.007.
+
+    >>> n = shear_numbers(U0=0.1, P0=1000.0, H=0.01, d=0.5e-3, rho_s=2500.0)
+    >>> round(n.epsilon, 5), round(n.alpha, 4)
+    (0.00736, 0.1581)
+    """
+    U0 = v.positive("U0", U0)
+    P0 = v.positive("P0", P0)
+    H = v.positive("H", H)
+    d = v.positive("d", d)
+    rho_s = v.positive("rho_s", rho_s)
+    phi = v.positive("phi", phi, upper=1.0)
+    g = v.positive("g", g, allow_zero=True)
+    return ShearNumbers(H / d, U0 / math.sqrt(P0 / rho_s), phi * rho_s * g * d / P0)
+
+
+def _gradient(K) -> float:
+    K = v.real_scalar("K", K)
+    if not K < 0.0:
+        raise ParameterError("K", K, "K < 0 Pa/m",
+                             "K = dP/dx must be negative for a flow towards +x")
+    return K
+
+
+def channel_numbers(K, P0, H, d, rho_s) -> ChannelNumbers:
+    r"""Dimensionless numbers of a channel (Poiseuille) flow from SI quantities.
+
+    Parameters
+    ----------
+    K : float
+        Pressure gradient along the flow :math:`\partial P/\partial x` [Pa/m], < 0.
+    P0 : float
+        Pressure in the channel [Pa], > 0.
+    H : float
+        Channel width [m], > 0.
+    d : float
+        Grain diameter [m], > 0.
+    rho_s : float
+        Grain density [kg/m^3], > 0 (kept for symmetry with the velocity
+        scale; beta does not depend on it).
+
+    Returns
+    -------
+    ChannelNumbers
+        ``Lambda = H/d``, ``beta = sqrt(-K H / P0)``.
+
+    Examples
+    --------
+    Sect. 5.3 of the paper: H = 0.1 m and d = 0.5 mm give Lambda = 200 (the
+    paper prints 20), and beta = 0.316 is below sqrt(2 mu_s) = 0.874: that
+    channel does not flow.
+
+    >>> n = channel_numbers(K=-100.0, P0=100.0, H=0.1, d=0.5e-3, rho_s=2500.0)
+    >>> round(n.Lambda, 9), round(n.beta, 4)
+    (200.0, 0.3162)
+    """
+    K = _gradient(K)
+    P0 = v.positive("P0", P0)
+    H = v.positive("H", H)
+    d = v.positive("d", d)
+    v.positive("rho_s", rho_s)
+    return ChannelNumbers(H / d, math.sqrt(-K * H / P0))
+
+
+def channel_velocity_scale(K, H, rho_s) -> float:
+    r"""Velocity scale of channel flow :math:`\sqrt{-KH/\rho_s}` [m/s].
+
+    Parameters
+    ----------
+    K : float
+        Pressure gradient [Pa/m], < 0.
+    H : float
+        Channel width [m], > 0.
+    rho_s : float
+        Grain density [kg/m^3], > 0.
+
+    Examples
+    --------
+    >>> round(channel_velocity_scale(-100.0, 0.1, 2500.0), 6)
+    0.063246
+    """
+    K = _gradient(K)
+    return math.sqrt(-K * v.positive("H", H) / v.positive("rho_s", rho_s))
+
+
+def plane_shear_si(result, U0, H, P0) -> dict:
+    """Profiles of a :class:`~muI_core.PlaneShearResult` in SI units.
+
+    Parameters
+    ----------
+    result : PlaneShearResult
+    U0 : float
+        Top-plate velocity [m/s].
+    H : float
+        Gap [m].
+    P0 : float
+        Normal stress on the top plate [Pa].
+
+    Returns
+    -------
+    dict
+        ``y`` [m], ``u`` [m/s], ``gamma_dot`` [1/s], ``pressure`` [Pa],
+        ``shear_stress`` [Pa], ``y_c`` [m] (bottom of the flowing layer) and
+        ``flowing_thickness`` [m].
+    """
+    U0, H, P0 = v.positive("U0", U0), v.positive("H", H), v.positive("P0", P0)
+    return {
+        "y": np.asarray(result.y) * H,
+        "u": np.asarray(result.u) * U0,
+        "gamma_dot": np.asarray(result.gamma_dot) * U0 / H,
+        "pressure": np.asarray(result.pressure) * P0,
+        "shear_stress": result.shear_stress * P0,
+        "y_c": result.y_c * H,
+        "flowing_thickness": (1.0 - result.y_c) * H,
+    }
+
+
+def poiseuille_si(result, K, H, P0, rho_s) -> dict:
+    """Profiles of a :class:`~muI_core.PoiseuilleResult` in SI units.
+
+    Parameters
+    ----------
+    result : PoiseuilleResult
+    K : float
+        Pressure gradient [Pa/m], < 0.
+    H : float
+        Channel width [m].
+    P0 : float
+        Pressure [Pa].
+    rho_s : float
+        Grain density [kg/m^3].
+
+    Returns
+    -------
+    dict
+        ``y`` [m], ``u`` [m/s], ``gamma_dot`` [1/s], ``tau`` [Pa],
+        ``u_max`` [m/s], ``y_c`` [m] and ``plug_width`` [m] (full width).
+    """
+    scale = channel_velocity_scale(K, H, rho_s)
+    H, P0 = v.positive("H", H), v.positive("P0", P0)
+    return {
+        "y": np.asarray(result.y) * H,
+        "u": np.asarray(result.u) * scale,
+        "gamma_dot": np.asarray(result.gamma_dot) * scale / H,
+        "tau": np.asarray(result.tau) * P0,
+        "u_max": result.u_max * scale,
+        "y_c": result.y_c * H,
+        "plug_width": 2.0 * result.plug_half_width * H,
+    }
