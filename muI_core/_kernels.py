@@ -71,7 +71,7 @@ _GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
 # the odd series sum_k t**(2k+1)/(2k+1), k >= 1. It is only needed for
 # 0 <= z <= _Z_SWITCH = 0.1, where t <= 0.048 and 7 terms reach rounding
 # (t**14 < 1e-18 relative to the first term).
-_Z_SWITCH = 0.1
+_Z_SWITCH = LOG1PMX_MAX = 0.1
 _ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
 
 

@@ -23,7 +23,8 @@ In the sheared zone :math:`I = I(\mu = \tau^*)` and
 
 Eq. 27 is evaluated as :math:`(\mu_2-\mu_s)\,\mathrm{log1pmx}(v) + e\,v` with
 :math:`v = \beta^2 y^*/(\mu_2-\beta^2/2)` and :math:`e = \beta^2/2-\mu_s`, which
-keeps full precision near the flow threshold and near :math:`y_c`; the two
+keeps full precision near the flow threshold and near :math:`y_c` (used for
+:math:`v \le 0.1`, the printed form above that); the two
 small differences :math:`\mu_2-\beta^2/2` and :math:`\beta^2/2-\mu_s` are
 formed in exact rational arithmetic, so that :math:`\beta` within 1e-12 of
 :math:`\sqrt{2\mu_2}` still gives a correct answer.
@@ -215,9 +216,9 @@ def poiseuille(Lambda, beta, rheology: Rheology = GLASS_BEADS, n: int = 401):
     span = r.mu_2 - r.mu_s
     if r.law == "full":
         vv = b2 * yy / deficit
-        small = vv <= 1.0
-        # v <= 1: (mu_2-mu_s) log1pmx(v) + e v keeps precision near the threshold;
-        # v > 1: the printed form (mu_2-mu_s) log(1+v) - beta^2 y has no cancellation
+        small = vv <= K.LOG1PMX_MAX
+        # small v: (mu_2-mu_s) log1pmx(v) + e v keeps precision near the threshold;
+        # otherwise the printed form (mu_2-mu_s) log(1+v) - beta^2 y loses < 2 digits
         bracket = np.where(
             small,
             span * K.ArrayMath.log1pmx(np.where(small, vv, 0.0)) + excess * vv,
