@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY      = $(VENV)/bin/python
 PORT   ?= 5006
 
-.PHONY: app test bench lint chromium figures clean
+.PHONY: app test bench chromium figures clean
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,9 @@ test: $(VENV)/.installed chromium
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/run.py $(ARGS)
+
+figures: $(VENV)/.installed chromium
+	$(PY) -m paper.figures --out artifacts/figures $(ARGS)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
