@@ -123,6 +123,15 @@ def integrand(rho, rho_c, kappa, law, xp):
     return reduced_inertia(rho, rho_c, law) / (w2 * w2 * w)
 
 
+def integrand_slope(rho, rho_c, kappa, law):
+    """dh/drho (scalar): ((I/I0)' - 2.5 kappa (I/I0) / w^2) / w^5."""
+    w2 = 1.0 + kappa * rho
+    w5 = w2 * w2 * math.sqrt(w2)
+    if law == "full":
+        return (1.0 / (rho_c * rho_c) - 2.5 * kappa * rho / (rho_c * w2)) / w5
+    return (1.0 - 2.5 * kappa * rho / w2) / w5
+
+
 def antiderivative(rho, rho_c, kappa, law, xp):
     """H(rho) = integral of h from 0 to rho, evaluated without cancellation."""
     w2 = 1.0 + kappa * rho

@@ -16,7 +16,6 @@ import dataclasses
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from . import _kernels as K
 from . import _validation as v
@@ -123,15 +122,17 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     The unknown k1 in (mu_s (1 + eps Lambda), mu_2) is mapped monotonically to
     theta in R: rho_b = p (kappa - eps Lambda)/(kappa x_b) and
     1 - rho_t = (1 - p)(kappa - eps Lambda)/kappa with p = expit(theta), so both
-    ends of the bracket keep full relative precision; for the linear law
-    rho_b = exp(theta). Brent's method on a bracket that is expanded until the
-    residual changes sign always converges (the residual is increasing).
+    ends keep full relative precision; for the linear law rho_b = exp(theta).
+    The residual ln(alpha_needed(theta)/alpha) is increasing in theta; Newton's
+    method with its exact slope is safeguarded by bisection inside a running
+    bracket, so it always converges (typically in 3-5 evaluations).
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     el = epsilon * Lambda
     x_b = 1.0 + el
     span = kappa - el  # > 0 whenever the whole gap can flow (full law)
     log_alpha = math.log(alpha)
+    xp = K.ScalarMath
 
     def state(theta):
         if law == "full":
@@ -139,52 +140,72 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
             q = 1.0 / (1.0 + math.exp(theta))
             rho_b = p * span / (kappa * x_b)
             rho_t_c = q * span / kappa
+            d_rho_b = rho_b * q  # d rho_b / d theta
         else:
             rho_b = math.exp(theta)
             rho_t_c = 1.0
+            d_rho_b = rho_b
         rho_t = (el + x_b * kappa * rho_b) / kappa
-        return rho_b, rho_t, rho_t_c
+        return rho_b, rho_t, rho_t_c, d_rho_b
 
     def residual(theta):
-        rho_b, rho_t, rho_t_c = state(theta)
+        """f(theta) and df/dtheta."""
+        rho_b, rho_t, rho_t_c, d_rho_b = state(theta)
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, K.ScalarMath)
-        w_t = 1.0 + kappa * rho_t
-        return (math.log(Lambda * I0 / x_b) + 2.5 * math.log(w_t) + math.log(mean_h)) - log_alpha
+        width = el * (1.0 + kappa * rho_b) / kappa  # rho_t - rho_b
+        mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
+        h_t = K.integrand(rho_t, rho_t_c, kappa, law, xp)
+        h_b = K.integrand(rho_b, rho_b_c, kappa, law, xp)
+        w_t2 = 1.0 + kappa * rho_t
+        f = math.log(Lambda * I0 / x_b) + 2.5 * math.log(w_t2) + math.log(mean_h) - log_alpha
+        # d mean_h/d theta = (h_t rho_t' - h_b rho_b' - mean_h (rho_t' - rho_b')) / width,
+        # with rho_t' = x_b rho_b'; for narrow intervals this is a difference of nearly equal
+        # numbers, so use mean_h' = h'(midpoint) (rho_t' + rho_b') / 2 there instead.
+        numerator = x_b * h_t - h_b - mean_h * el
+        if numerator <= 1e-8 * (x_b * h_t + h_b):
+            mid, mid_c = 0.5 * (rho_b + rho_t), 0.5 * (rho_b_c + rho_t_c)
+            d_mean = K.integrand_slope(mid, mid_c, kappa, law) * 0.5 * (1.0 + x_b) * d_rho_b
+        else:
+            d_mean = numerator * d_rho_b / width
+        df = 2.5 * kappa * x_b * d_rho_b / w_t2 + d_mean / mean_h
+        return f, df
 
     # starting point: uniform-shear estimate I = alpha / Lambda at mid-depth
     I_guess = alpha / (Lambda * math.sqrt(1.0 + 0.5 * el))
     rho_guess = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
     if law == "full":
         p0 = min(max(rho_guess * kappa * x_b / span, 1e-12), 1.0 - 1e-12)
-        theta0 = math.log(p0 / (1.0 - p0))
+        theta = math.log(p0 / (1.0 - p0))
         t_min, t_max = -700.0, -math.log(_MIN_TOP_RHO_C)
     else:
-        theta0 = math.log(max(rho_guess, 1e-300))
+        theta = math.log(max(rho_guess, 1e-300))
         t_min, t_max = -700.0, 700.0
-    lo = hi = theta0
-    f_lo = f_hi = residual(theta0)
-    step = 1.0
-    while f_hi < 0.0:
-        lo, f_lo = hi, f_hi
-        hi = min(hi + step, t_max)
-        f_hi = residual(hi)
-        if hi >= t_max and f_hi < 0.0:
-            raise _too_fast(alpha, epsilon, Lambda)
-        step *= 2.0
-    while f_lo > 0.0:
-        hi, f_hi = lo, f_lo
-        lo = max(lo - step, t_min)
-        f_lo = residual(lo)
-        if lo <= t_min and f_lo > 0.0:
-            return state(t_min)  # at the critical height to rounding: rho_b = 0
-        step *= 2.0
-    if f_lo == 0.0:
-        return state(lo)
-    if f_hi == 0.0:
-        return state(hi)
-    theta = brentq(residual, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=200)
-    return state(theta)
+    lo, hi = t_min, t_max
+    checked_ends = False
+    for _ in range(400):
+        f, df = residual(theta)
+        if f == 0.0:
+            break
+        if f < 0.0:
+            lo = theta
+        else:
+            hi = theta
+        step = f / df
+        new = theta - step
+        inside = lo < new < hi and df > 0.0
+        if not inside:
+            if not checked_ends:  # is the root inside [t_min, t_max] at all?
+                checked_ends = True
+                if residual(t_max)[0] < 0.0:
+                    raise _too_fast(alpha, epsilon, Lambda)
+                if residual(t_min)[0] >= 0.0:
+                    return state(t_min)[:3]  # critical height to rounding: rho_b = 0
+            new = 0.5 * (lo + hi)
+        converged = inside and abs(step) <= 1e-12 * max(1.0, abs(theta))
+        theta = new
+        if converged or hi - lo <= 4e-16 * max(1.0, abs(hi)):
+            break
+    return state(theta)[:3]
 
 
 def _localized_grid(n, y_c):
