@@ -106,6 +106,11 @@ class PlaneShearResult:
         for name in ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure"):
             getattr(self, name).setflags(write=False)
 
+    def profiles(self) -> dict[str, np.ndarray]:
+        """The profile arrays by name (``y`` first), e.g. for a table or a CSV file."""
+        names = ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure")
+        return {name: getattr(self, name) for name in names}
+
     def __repr__(self) -> str:
         return (f"PlaneShearResult(Lambda={self.Lambda:g}, alpha={self.alpha:g}, "
                 f"epsilon={self.epsilon:g}, regime={self.regime!r}, "

@@ -122,6 +122,11 @@ class PoiseuilleResult:
         for name in ("y", "u", "gamma_dot", "I", "mu", "phi", "tau"):
             getattr(self, name).setflags(write=False)
 
+    def profiles(self) -> dict[str, np.ndarray]:
+        """The profile arrays by name (``y`` first), e.g. for a table or a CSV file."""
+        names = ("y", "u", "gamma_dot", "I", "mu", "phi", "tau")
+        return {name: getattr(self, name) for name in names}
+
     def __repr__(self) -> str:
         return (f"PoiseuilleResult(Lambda={self.Lambda:g}, beta={self.beta:g}, "
                 f"regime={self.regime!r}, u_max={self.u_max:.6g}, "
