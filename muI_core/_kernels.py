@@ -138,7 +138,8 @@ def antiderivative(rho, rho_c, kappa, law, xp):
     w = xp.sqrt(w2)
     wm1 = kappa * rho / (w + 1.0)  # w - 1
     if law == "linear":
-        return 2.0 * rho * rho * (2.0 * w + 1.0) / (3.0 * w2 * w * (w + 1.0) ** 2)
+        q = rho / (w + 1.0)  # (w - 1) / kappa; no overflow for huge rho
+        return 2.0 * q * q * (2.0 * w + 1.0) / (3.0 * w2 * w)
     b2 = 1.0 + kappa
     b = math.sqrt(b2)
     bmw = kappa * rho_c / (b + w)  # b - w, from 1 - rho

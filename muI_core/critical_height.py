@@ -45,6 +45,25 @@ __all__ = ["lambda_critical", "lambda_critical_approx", "APPROXIMATIONS"]
 _TINY_X = 1e-40
 _THETA_MAX = 700.0  # exp(-700) ~ 1e-304: beyond, 1 - rho_top is not representable
 _THETA_MIN = -340.0
+# Linear law: rho = exp(theta) is unbounded; beyond alpha*eps = _HUGE_X (rho ~ 1e60)
+# the large-rho form of the top condition is exact to rounding (see _linear_huge).
+_HUGE_X = 1e90
+_THETA_MAX_LINEAR = 150.0
+
+
+def _theta_max(law):
+    return _THETA_MAX if law == "full" else _THETA_MAX_LINEAR
+
+
+def _linear_huge(x, kappa, I0, xp):
+    """rho_top for the linear law when alpha*eps is huge.
+
+    For the linear law I0 kappa w^3 H = (2 I0 / (3 kappa)) (w - 1)^2 (2w + 1), a
+    cubic in w = sqrt(1 + kappa rho); 2w^3 - 3w^2 + 1 = 2(w - 1/2)^3 + O(w), so
+    w = (3 kappa x / (4 I0))^(1/3) + 1/2 up to a relative O(w^-2) < 1e-40 here.
+    """
+    w = (0.75 * kappa * x / I0) ** (1.0 / 3.0) + 0.5
+    return (w * w - 1.0) / kappa
 
 
 def _unpack(theta, law, xp):
@@ -90,8 +109,10 @@ def top_reduced_friction_scalar(x: float, rheology: Rheology):
     if x < _TINY_X:
         rho = math.sqrt(2.0 * x / (I0 * kappa))
         return rho, 1.0 - rho
+    if law == "linear" and x > _HUGE_X:
+        return _linear_huge(x, kappa, I0, K.ScalarMath), 1.0
     log_x = math.log(x)
-    lo, hi = _THETA_MIN, (_THETA_MAX if law == "full" else 700.0)
+    lo, hi = _THETA_MIN, _theta_max(law)
     theta = min(max(_initial_theta(x, kappa, I0, law, K.ScalarMath), lo), hi)
     for _ in range(200):
         g, dg, rho, rho_c = _residual(theta, log_x, kappa, I0, law, K.ScalarMath)
@@ -121,7 +142,7 @@ def _newton_array(theta, log_x, kappa, I0, law):
     quadratic convergence the remaining error is then far below rounding.
     """
     lo = np.full(theta.shape, _THETA_MIN)
-    hi = np.full(theta.shape, _THETA_MAX)
+    hi = np.full(theta.shape, _theta_max(law))
     active = np.arange(theta.size)
     for _ in range(300):
         th = theta[active]
@@ -151,10 +172,10 @@ def _theta_spline(rheology: Rheology):
     single Newton step reaches rounding.
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
-    top = 700.0 * I0 * kappa / (1.0 + kappa) if law == "full" else 1e300
+    top = 700.0 * I0 * kappa / (1.0 + kappa) if law == "full" else _HUGE_X
     log_x = np.arange(math.log(_TINY_X), math.log(top), 0.05)
     theta = np.clip(_initial_theta(np.exp(log_x), kappa, I0, law, K.ArrayMath),
-                    _THETA_MIN, _THETA_MAX)
+                    _THETA_MIN, _theta_max(law))
     theta = _newton_array(theta, log_x, kappa, I0, law)
     _, dg, _, _ = _residual(theta, log_x, kappa, I0, law, K.ArrayMath)
     return CubicHermiteSpline(log_x, theta, 1.0 / dg, extrapolate=False), log_x[0], log_x[-1]
@@ -163,16 +184,22 @@ def _theta_spline(rheology: Rheology):
 def _top_reduced_friction_array(x: np.ndarray, rheology: Rheology):
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     xs = np.maximum(x, _TINY_X)
+    if law == "linear":
+        xs = np.minimum(xs, _HUGE_X)
     log_x = np.log(xs)
     spline, first, last = _theta_spline(rheology)
     inside = (log_x >= first) & (log_x <= last)
-    theta = np.clip(_initial_theta(xs, kappa, I0, law, K.ArrayMath), _THETA_MIN, _THETA_MAX)
+    theta = np.clip(_initial_theta(xs, kappa, I0, law, K.ArrayMath), _THETA_MIN, _theta_max(law))
     theta[inside] = spline(log_x[inside])
     theta = _newton_array(theta, log_x, kappa, I0, law)
     rho, rho_c, _ = _unpack(theta, law, K.ArrayMath)
     tiny = x < _TINY_X
     if np.any(tiny):
         rho = np.where(tiny, np.sqrt(2.0 * x / (I0 * kappa)), rho)
+    if law == "linear":
+        huge = x > _HUGE_X
+        if np.any(huge):
+            rho = np.where(huge, _linear_huge(np.where(huge, x, 1.0), kappa, I0, K.ArrayMath), rho)
     return rho, rho_c
 
 
