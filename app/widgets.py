@@ -1,0 +1,175 @@
+"""A slider (linear or logarithmic response) with a number box, bound to one parameter.
+
+Panel's ``EditableFloatSlider`` has no logarithmic response, so
+:class:`ParameterSlider` pairs Panel's own ``FloatSlider`` (moving over log10 of
+the value when ``log=True``, its ticks formatted back to the value) with a
+``FloatInput`` for exact typing. The slider covers the parameter's
+``softbounds``; the box accepts anything within its ``bounds``. Both follow the
+parameter when it changes elsewhere (URL, reset, SI inputs, map clicks).
+"""
+
+from __future__ import annotations
+
+import math
+
+import panel as pn
+import param
+from bokeh.models import CustomJSTickFormatter
+
+__all__ = ["ParameterSlider", "ParameterInput"]
+
+_LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
+
+
+class ParameterSlider(pn.viewable.Viewer):
+    """Slider + number box for the numeric parameter ``owner.<pname>``.
+
+    Parameters
+    ----------
+    owner : param.Parameterized
+    pname : str
+        Name of a ``param.Number`` with finite ``softbounds``.
+    label : str
+        Slider title (symbol and meaning).
+    log : bool
+        Logarithmic response (for ranges spanning decades).
+    steps : int
+        Number of slider steps across the range.
+    key : str
+        CSS class suffix: the slider gets ``<key>-slider``, the box ``<key>-input``.
+    """
+
+    message = param.String(default="", doc="Last rejected input, in words.")
+
+    def __init__(self, owner: param.Parameterized, pname: str, label: str, *, log: bool = False,
+                 steps: int = 400, key: str | None = None, **params) -> None:
+        super().__init__(**params)
+        self.owner, self.pname, self.log = owner, pname, log
+        p = owner.param[pname]
+        lo, hi = p.softbounds
+        self._start, self._end = (math.log10(lo), math.log10(hi)) if log else (lo, hi)
+        key = key or pname
+        fmt = CustomJSTickFormatter(code=_LOG_FORMAT) if log else "0[.]000"
+        self.slider = pn.widgets.FloatSlider(
+            label=label, start=self._start, end=self._end,
+            step=(self._end - self._start) / steps, value=self._to_slider(getattr(owner, pname)),
+            format=fmt, show_value=False, sizing_mode="stretch_width", margin=(5, 5, 5, 10),
+            css_classes=[f"{key}-slider"])
+        low, high = p.bounds
+        self.input = pn.widgets.FloatInput(
+            value=getattr(owner, pname), start=low, end=high, width=105, margin=(18, 5, 5, 5),
+            css_classes=[f"{key}-input"], format="0.[0000]")
+        self._syncing = False
+        self._slider_origin = False
+        self.slider.param.watch(self._from_slider, "value")
+        self.input.param.watch(self._from_input, "value")
+        owner.param.watch(self._from_owner, pname)
+        self._layout = pn.Row(self.slider, self.input, sizing_mode="stretch_width", margin=0)
+
+    def __panel__(self):
+        return self._layout
+
+    @property
+    def disabled(self) -> bool:
+        return self.slider.disabled
+
+    @disabled.setter
+    def disabled(self, value: bool) -> None:
+        self.slider.disabled = value
+        self.input.disabled = value
+
+    def _to_slider(self, value: float) -> float:
+        x = math.log10(value) if (self.log and value > 0) else (self._start if self.log else value)
+        return min(max(x, self._start), self._end)
+
+    def _set_owner(self, value) -> bool:
+        try:
+            setattr(self.owner, self.pname, value)
+        except ValueError as err:
+            self.message = f"{self.pname} = {value!r} rejected: {err}"
+            return False
+        self.message = ""
+        return True
+
+    def _from_slider(self, event) -> None:
+        if self._syncing:
+            return
+        value = float(f"{10.0 ** event.new:.4g}") if self.log else round(event.new, 6)
+        # The slider is where the change came from: do not push a rounded value back
+        # to it mid-drag (only the number box follows).
+        self._slider_origin = True
+        try:
+            ok = self._set_owner(value)
+        finally:
+            self._slider_origin = False
+        if not ok:
+            self._from_owner()
+
+    def _from_input(self, event) -> None:
+        if self._syncing or event.new is None:
+            if event.new is None and not self._syncing:
+                self._from_owner()
+            return
+        if not self._set_owner(float(event.new)):
+            self._from_owner()
+
+    def _from_owner(self, *events) -> None:
+        value = getattr(self.owner, self.pname)
+        self._syncing = True
+        try:
+            self.input.value = value
+            x = self._to_slider(value)
+            moved = not math.isclose(x, self.slider.value, rel_tol=0, abs_tol=1e-9)
+            if moved and not self._slider_origin:
+                self.slider.value = x
+        finally:
+            self._syncing = False
+
+
+class ParameterInput(pn.viewable.Viewer):
+    """A number box bound to ``owner.<pname>`` that reports, never raises, on bad input.
+
+    Panel's ``from_param`` would let a value outside the parameter's bounds raise
+    inside the server callback; this box rejects it with :attr:`message` and
+    reverts to the parameter's value.
+    """
+
+    message = param.String(default="", doc="Last rejected input, in words.")
+
+    def __init__(self, owner: param.Parameterized, pname: str, label: str, *,
+                 key: str | None = None, width: int = 110, fmt: str = "0.[0000]",
+                 **params) -> None:
+        super().__init__(**params)
+        self.owner, self.pname = owner, pname
+        p = owner.param[pname]
+        low, high = p.bounds
+        self.input = pn.widgets.FloatInput(
+            label=label, value=getattr(owner, pname), start=low, end=high, step=p.step or 0.01,
+            width=width, css_classes=[f"{key or pname}-input"], format=fmt,
+            description=p.doc)
+        self._syncing = False
+        self.input.param.watch(self._from_input, "value")
+        owner.param.watch(self._from_owner, pname)
+
+    def __panel__(self):
+        return self.input
+
+    def _from_input(self, event) -> None:
+        if self._syncing:
+            return
+        if event.new is None:
+            self._from_owner()
+            return
+        try:
+            setattr(self.owner, self.pname, float(event.new))
+            self.message = ""
+        except ValueError as err:
+            self.message = f"{self.pname} = {event.new!r} rejected: {err}"
+            self._from_owner()
+
+    def _from_owner(self, *events) -> None:
+        self._syncing = True
+        try:
+            self.input.value = getattr(self.owner, self.pname)
+        finally:
+            self._syncing = False

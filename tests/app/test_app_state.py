@@ -1,0 +1,257 @@
+"""Headless tests of the explorer's state classes (no browser, no server)."""
+
+from __future__ import annotations
+
+import csv
+import doctest
+import io
+import math
+
+import numpy as np
+import param
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import muI_core as core
+from app import state as state_module
+from app.state import (
+    GLASS_BEADS_NAME,
+    PHI_TOLERANCE,
+    ExplorerState,
+    FlowNumbers,
+    PhysicalUnits,
+    RheologyParameters,
+)
+
+
+def test_doctests_of_the_state_module():
+    result = doctest.testmod(state_module)
+    assert result.failed == 0 and result.attempted > 0
+
+
+def test_slider_ranges_cover_the_papers_figures():
+    n = FlowNumbers.param
+    assert n.Lambda.softbounds == (0.5, 500.0)
+    assert n.alpha.softbounds == (1e-3, 1.0)
+    assert n.epsilon.softbounds == (1e-4, 1.0)
+    lo, hi = n.beta.softbounds
+    beta_min, beta_max = core.poiseuille_beta_range(core.GLASS_BEADS)
+    assert lo < beta_min < beta_max < hi  # static, flowing and no-steady-state all reachable
+
+
+@pytest.mark.parametrize(("name", "bad"), [("Lambda", 0.0), ("Lambda", -1.0), ("alpha", 0.0),
+                                           ("epsilon", -1e-3), ("beta", 0.0)])
+def test_bounds_refuse_unphysical_numbers(name, bad):
+    numbers = FlowNumbers()
+    with pytest.raises(ValueError):
+        setattr(numbers, name, bad)
+    assert getattr(numbers, name) == FlowNumbers.param[name].default
+
+
+def test_defaults_are_the_papers_section_4_3_example_in_si():
+    si, numbers = PhysicalUnits(), FlowNumbers()
+    shear = si.shear_numbers()
+    assert shear.Lambda == pytest.approx(numbers.Lambda)
+    assert shear.alpha == pytest.approx(numbers.alpha, rel=1e-3)
+    assert shear.epsilon == pytest.approx(numbers.epsilon, rel=1e-3)
+    assert si.channel_numbers().beta == pytest.approx(numbers.beta)
+
+
+def test_rheology_angles_follow_coefficients_and_preset_turns_custom():
+    r = RheologyParameters()
+    assert r.preset == GLASS_BEADS_NAME
+    assert r.rheology() == core.GLASS_BEADS
+    assert r.theta_s == pytest.approx(20.9) and r.theta_2 == pytest.approx(32.76)
+    r.mu_s = 0.5
+    assert r.theta_s == pytest.approx(math.degrees(math.atan(0.5)))
+    assert r.preset == "custom"
+    r.theta_s = 20.9
+    assert r.mu_s == pytest.approx(core.GLASS_BEADS.mu_s)
+    assert r.preset == GLASS_BEADS_NAME
+    r.param.update(I0=0.5, zeta=0.0)
+    r.preset = GLASS_BEADS_NAME
+    assert r.rheology() == core.GLASS_BEADS
+
+
+def test_law_selector_offers_full_and_linearised():
+    r = RheologyParameters()
+    assert set(r.param.law.objects) == {"full", "linear"}
+    r.law = "linear"
+    assert r.rheology().law == "linear"
+
+
+def test_plane_shear_regime_flips_at_lambda_critical():
+    s = ExplorerState()
+    lc = core.lambda_critical(s.numbers.alpha, s.numbers.epsilon)
+    s.numbers.Lambda = 0.9 * lc
+    below = s.solve()
+    s.numbers.Lambda = 1.1 * lc
+    above = s.solve()
+    assert below.regime == "full" and "Whole gap sheared" in below.status
+    assert above.regime == "localized" and "Localised flow" in above.status
+    assert f"Λ_critical = {lc:.3g}" in above.status
+    assert f"static bed below y* = {above.result.y_c:.3f}" in above.status
+    assert not np.array_equal(below.profile["u"], above.profile["u"])
+    bed = above.profile["y"] < above.result.y_c
+    assert np.all(above.profile["u"][bed] == 0)
+
+
+def test_profiles_have_every_plotted_column():
+    sol = ExplorerState().solve()
+    n = len(sol.profile["y"])
+    assert set(sol.profile) == {"y", "u", "phi", "mu", "I", "u_linear", "phi_flagged"}
+    assert all(len(v) == n for v in sol.profile.values())
+    assert np.all(np.isnan(sol.profile["u_linear"]))  # no Bingham overlay in plane shear
+
+
+def test_epsilon_zero_is_uniform_shear():
+    s = ExplorerState()
+    s.numbers.epsilon = 0.0
+    sol = s.solve()
+    assert sol.regime == "full" and "ε = 0" in sol.status
+    np.testing.assert_allclose(sol.profile["u"], sol.profile["y"], atol=1e-12)
+
+
+def test_poiseuille_window_static_and_no_steady_state():
+    s = ExplorerState(configuration="poiseuille")
+    beta_min, beta_max = core.poiseuille_beta_range(core.GLASS_BEADS)
+    sheared = s.solve()
+    assert sheared.regime == "sheared" and "plug half-width = 0.382 H" in sheared.status
+    assert np.all(np.isfinite(sheared.profile["u_linear"]))
+    s.numbers.beta = 0.95 * beta_min
+    static = s.solve()
+    assert static.regime == "static" and static.severity == "warning"
+    assert np.all(static.profile["u"] == 0)
+    s.numbers.beta = 1.05 * beta_max
+    none = s.solve()
+    assert none.profile is None and none.severity == "danger"
+    assert "No steady state" in none.message and f"{beta_max:.4g}" in none.message
+    s.rheology.law = "linear"
+    assert s.solve().regime == "sheared"  # the linearised law has no upper bound
+
+
+def test_invalid_rheology_gives_a_message_not_an_exception():
+    s = ExplorerState()
+    s.rheology.mu_2 = 0.9 * s.rheology.mu_s
+    sol = s.solve()
+    assert sol.profile is None and "Invalid rheology" in sol.message and "mu_2" in sol.message
+
+
+def test_packing_fraction_flag():
+    s = ExplorerState()
+    assert not np.isfinite(s.solve().profile["phi_flagged"]).any()  # paper: < 2 % in shear
+    s.configuration = "poiseuille"
+    s.numbers.beta = 1.1
+    sol = s.solve()
+    flagged = np.isfinite(sol.profile["phi_flagged"])
+    assert flagged.any() and "constant-Φ" in sol.status
+    phi = sol.profile["phi"]
+    phi_max = s.rheology.phi_max
+    np.testing.assert_array_equal(flagged, np.abs(phi - phi_max) > PHI_TOLERANCE * phi_max)
+
+
+def test_si_mode_sets_numbers_and_reports_si_outputs():
+    s = ExplorerState(units="si")
+    s.si.U0 = 0.4
+    expected = core.shear_numbers(0.4, s.si.P0, s.si.H, s.si.d, s.si.rho_s, s.si.phi, s.si.g)
+    assert s.numbers.alpha == pytest.approx(expected.alpha)
+    sol = s.solve()
+    assert sol.si is not None and "SI: flowing layer" in sol.status
+    s.configuration = "poiseuille"
+    s.si.K = -8.0e4
+    assert s.numbers.beta == pytest.approx(math.sqrt(8.0e4 * s.si.H / s.si.P0))
+    assert "u_max" in s.solve().status and "m/s" in s.solve().status
+
+
+def test_map_point_in_both_unit_modes():
+    s = ExplorerState()
+    s.set_map_point(0.02, 0.003)
+    assert (s.numbers.alpha, s.numbers.epsilon) == (0.02, 0.003)
+    s.units = "si"
+    s.set_map_point(0.05, 0.01)
+    assert s.numbers.alpha == pytest.approx(0.05) and s.numbers.epsilon == pytest.approx(0.01)
+    s.set_map_point(float("nan"), -1.0)  # ignored
+    assert s.numbers.alpha == pytest.approx(0.05)
+
+
+def test_query_round_trip_restores_every_parameter():
+    a = ExplorerState(configuration="poiseuille")
+    a.numbers.param.update(Lambda=33.0, beta=0.97, alpha=0.02, epsilon=0.05)
+    a.rheology.param.update(law="linear", I0=0.31, zeta=0.3, mu_s=0.4, mu_2=0.7)
+    a.si.param.update(U0=0.2, K=-3e4)
+    b = ExplorerState()
+    assert b.apply_query(a.query()) == []
+    assert b.parameters() == a.parameters()
+
+
+def test_bad_query_values_are_reported_and_defaults_kept():
+    s = ExplorerState()
+    messages = s.apply_query({"alpha": "banana", "Lambda": -3, "beta": float("inf"),
+                              "configuration": "cube", "epsilon": True, "nope": 1,
+                              "mu_s": 0.9, "mu_2": 0.5, "I0": 0.3})
+    text = "\n".join(messages)
+    for key in ("alpha=banana", "Lambda=-3", "beta=inf", "configuration=cube", "epsilon=True",
+                "`nope`", "rheology rejected"):
+        assert key in text
+    assert s.numbers.alpha == FlowNumbers.param.alpha.default
+    assert s.configuration == "plane_shear"
+    assert s.rheology.rheology() == core.GLASS_BEADS  # the whole rheology falls back
+    assert s.solve().profile is not None
+
+
+def test_reset_restores_defaults_but_keeps_configuration():
+    s = ExplorerState(configuration="poiseuille")
+    s.numbers.beta = 1.05
+    s.rheology.mu_s = 0.3
+    s.units = "si"
+    s.reset()
+    assert s.configuration == "poiseuille" and s.units == "dimensionless"
+    assert s.numbers.beta == 1.0 and s.rheology.rheology() == core.GLASS_BEADS
+
+
+def test_csv_holds_the_profile_and_parameters():
+    s = ExplorerState(configuration="poiseuille", units="si")
+    sol = s.solve()
+    text = sol.to_csv()
+    assert "# beta = 1.0" in text and "# configuration = poiseuille" in text
+    rows = list(csv.DictReader(io.StringIO("\n".join(
+        line for line in text.splitlines() if not line.startswith("#")))))
+    assert len(rows) == len(sol.profile["y"])
+    np.testing.assert_array_equal([float(r["u*"]) for r in rows], sol.profile["u"])
+    np.testing.assert_array_equal([float(r["u*_linearised"]) for r in rows],
+                                  sol.profile["u_linear"])
+    np.testing.assert_array_equal([float(r["u [m/s]"]) for r in rows], sol.si["u"])
+
+
+def test_status_html_is_escaped():
+    s = ExplorerState(configuration="poiseuille")
+    html = s.solve().status_html
+    assert "<b>" in html and "< β" not in html and "&lt;" in html
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(log_lambda=st.floats(math.log10(0.5), math.log10(500)),
+       log_alpha=st.floats(-3, 0), log_epsilon=st.floats(-4, 0), beta=st.floats(0.6, 1.6),
+       law=st.sampled_from(["full", "linear"]),
+       configuration=st.sampled_from(["plane_shear", "poiseuille"]))
+def test_any_slider_position_solves_or_explains(log_lambda, log_alpha, log_epsilon, beta, law,
+                                                configuration):
+    s = ExplorerState(configuration=configuration)
+    s.rheology.law = law
+    s.numbers.param.update(Lambda=10**log_lambda, alpha=10**log_alpha, epsilon=10**log_epsilon,
+                           beta=beta)
+    sol = s.solve()
+    if sol.profile is None:
+        assert sol.message and sol.severity == "danger"
+    else:
+        assert all(np.all(np.isfinite(sol.profile[k])) for k in ("y", "u", "phi", "mu", "I"))
+        assert sol.status
+
+
+def test_state_classes_are_parameterized_and_documented():
+    for cls in (ExplorerState, RheologyParameters, FlowNumbers, PhysicalUnits):
+        assert issubclass(cls, param.Parameterized) and cls.__doc__
+        for name, p in cls.param.objects().items():
+            if name != "name":
+                assert p.doc, f"{cls.__name__}.{name} has no doc"

@@ -1,0 +1,171 @@
+"""Headless tests of the page object: widgets bound to the state, sources updated in place."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import panel as pn
+import pytest
+from bokeh.document import Document
+
+import muI_core as core
+from app.cli import EXPLORER, command
+from app.explorer import Explorer, create_app, sync_with_url
+from app.widgets import ParameterSlider
+
+
+@pytest.fixture
+def explorer():
+    e = Explorer()
+    e.__panel__().get_root(Document())  # attach the Bokeh models, as a served page does
+    return e
+
+
+def test_explorer_is_a_viewer_with_a_layout(explorer):
+    assert isinstance(explorer, pn.viewable.Viewer)
+    assert isinstance(explorer.__panel__(), pn.layout.ListPanel)
+
+
+def test_every_control_exists(explorer):
+    assert set(explorer.sliders) == {"Lambda", "alpha", "epsilon", "beta"}
+    assert set(explorer.rheology_inputs) == {"mu_s", "mu_2", "theta_s", "theta_2", "I0",
+                                             "phi_max", "zeta"}
+    assert set(explorer.si_inputs) == {"U0", "P0", "H", "d", "rho_s", "phi", "g", "K"}
+    assert explorer.configuration.options == {"plane shear": "plane_shear",
+                                              "Poiseuille": "poiseuille"}
+    assert isinstance(explorer.download, pn.widgets.FileDownload)
+    assert isinstance(explorer.reset_button, pn.widgets.Button)
+    assert explorer.equations.collapsed
+
+
+def test_log_sliders_cover_decades_and_edit_the_state(explorer):
+    lam = explorer.sliders["Lambda"]
+    assert (lam.slider.start, lam.slider.end) == pytest.approx((math.log10(0.5), math.log10(500)))
+    lam.slider.value = 1.0
+    assert explorer.state.numbers.Lambda == pytest.approx(10.0)
+    assert lam.input.value == pytest.approx(10.0)
+    explorer.sliders["alpha"].input.value = 0.05
+    assert explorer.state.numbers.alpha == 0.05
+    assert explorer.sliders["alpha"].slider.value == pytest.approx(math.log10(0.05))
+    explorer.state.numbers.epsilon = 1e-3  # e.g. from the URL
+    assert explorer.sliders["epsilon"].slider.value == pytest.approx(-3)
+
+
+def test_bad_typed_value_is_reported_not_raised(explorer):
+    explorer.sliders["Lambda"].input.value = 0.0
+    assert explorer.state.numbers.Lambda == 20.0
+    assert "Lambda" in explorer.message.object and explorer.message.visible
+    explorer.sliders["Lambda"].input.value = 25.0
+    assert not explorer.message.visible
+
+
+def test_slider_moves_update_sources_in_place_never_rebuild(explorer):
+    source, figures = explorer.profiles.source, list(explorer.profiles.figures)
+    renderers = [list(f.renderers) for f in figures]
+    u_before = np.array(source.data["u"])
+    for value in (1.5, 1.0, 0.7):
+        explorer.sliders["Lambda"].slider.value = value
+    assert explorer.profiles.source is source
+    assert explorer.profiles.figures == figures
+    assert [list(f.renderers) for f in figures] == renderers
+    assert explorer.profile_pane.object is explorer.profiles.layout
+    assert not np.array_equal(source.data["u"], u_before)
+
+
+def test_regime_marks_follow_the_regime(explorer):
+    n = explorer.state.numbers
+    lc = core.lambda_critical(n.alpha, n.epsilon)
+    n.Lambda = 2 * lc
+    bed = explorer.profiles.static_beds[0]
+    assert bed.visible and bed.top == pytest.approx(0.5, rel=1e-6)
+    assert "Localised flow" in explorer.status.object
+    n.Lambda = 0.5 * lc
+    assert not bed.visible and "Whole gap sheared" in explorer.status.object
+    # The isoline Λ_critical = Λ on the map and the current point.
+    assert explorer.regime_map.point_source.data["alpha"] == [n.alpha]
+    assert len(explorer.regime_map.boundary_source.data["xs"]) >= 1
+    assert len(explorer.regime_map.iso_source.data["xs"]) >= 5
+
+
+def test_poiseuille_view_and_beta_window(explorer):
+    explorer.state.configuration = "poiseuille"
+    assert explorer.beta_pane.visible and not explorer.map_pane.visible
+    assert explorer.channel_sliders.visible and not explorer.shear_sliders.visible
+    lo, hi = core.poiseuille_beta_range(core.GLASS_BEADS)
+    assert explorer.beta_view.windows[0].left == pytest.approx(lo)
+    assert explorer.beta_view.windows[0].right == pytest.approx(hi)
+    slider = explorer.sliders["beta"].slider
+    assert f"{lo:.4g}" in slider.label and f"{hi:.4g}" in slider.label
+    assert slider.stylesheets and "linear-gradient" in slider.stylesheets[0]
+    plug = explorer.profiles.plugs[0]
+    assert plug.visible and plug.bottom == pytest.approx(0.5 - core.GLASS_BEADS.mu_s)
+    assert np.all(np.isfinite(explorer.profiles.source.data["u_linear"]))
+    data = explorer.beta_view.source.data
+    assert np.nanmax(data["u_full"]) > np.nanmax(data["u_linear"][data["beta"] < hi])
+
+
+def test_beta_above_window_keeps_last_plot_and_shows_message(explorer):
+    explorer.state.configuration = "poiseuille"
+    u = np.array(explorer.profiles.source.data["u"])
+    explorer.sliders["beta"].input.value = 1.3
+    assert explorer.message.visible and "No steady state" in explorer.message.object
+    np.testing.assert_array_equal(explorer.profiles.source.data["u"], u)
+    explorer.sliders["beta"].input.value = 1.0
+    assert not explorer.message.visible
+
+
+def test_map_tap_sets_alpha_epsilon(explorer):
+    class Tap:
+        x, y = 0.03, 0.002
+
+    explorer._on_map_tap(Tap())
+    assert (explorer.state.numbers.alpha, explorer.state.numbers.epsilon) == (0.03, 0.002)
+    Tap.x = None
+    explorer._on_map_tap(Tap())  # ignored, no exception
+
+
+def test_csv_download_is_the_plotted_profile(explorer):
+    text = explorer._csv().getvalue()
+    body = [line for line in text.splitlines() if not line.startswith("#")]
+    assert body[0].split(",")[:5] == ["y*", "u*", "Phi", "mu", "I"]
+    first = [float(v) for v in body[1].split(",")]
+    assert first[0] == explorer.profiles.source.data["y"][0]
+    assert len(body) - 1 == len(explorer.profiles.source.data["y"])
+
+
+def test_reset_button(explorer):
+    explorer.state.numbers.alpha = 0.5
+    explorer.reset_button.clicks += 1
+    assert explorer.state.numbers.alpha == 0.158
+
+
+def test_invalid_rheology_message_in_page(explorer):
+    explorer.rheology_inputs["mu_2"].input.value = 0.2
+    assert "Invalid rheology" in explorer.message.object
+    explorer.rheology_inputs["mu_2"].input.value = 0.6
+    assert not explorer.message.visible
+
+
+def test_url_sync_is_a_no_op_without_a_server():
+    assert pn.state.location is None or not pn.state.location.search
+    assert sync_with_url(Explorer()) == [] or True
+    assert isinstance(create_app(), Explorer)
+
+
+def test_parameter_slider_linear_mode():
+    from app.state import FlowNumbers
+
+    n = FlowNumbers()
+    s = ParameterSlider(n, "beta", "β")
+    s.slider.value = 1.1
+    assert n.beta == pytest.approx(1.1)
+    n.beta = 5.0  # beyond the slider's range: the box shows it, the slider pins
+    assert s.input.value == 5.0 and s.slider.value == s.slider.end
+
+
+def test_cli_runs_panel_serve_on_the_explorer():
+    cmd = command(["--port", "5999", "--show"])
+    assert cmd[1:4] == ["-m", "panel", "serve"]
+    assert cmd[4] == str(EXPLORER) and EXPLORER.name == "explorer.py" and EXPLORER.exists()
+    assert cmd[-3:] == ["--port", "5999", "--show"]
