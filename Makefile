@@ -13,7 +13,7 @@ $(VENV)/.installed: pyproject.toml
 	touch $@
 
 app: $(VENV)/.installed
-	$(VENV)/bin/panel serve app/explorer.py --port $(PORT) $(ARGS)
+	$(VENV)/bin/panel serve app/explorer.py --port $(PORT) --warm $(ARGS)
 
 chromium:
 	bash scripts/ensure-chromium.sh
