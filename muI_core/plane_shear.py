@@ -184,7 +184,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         t_min, t_max = -700.0, -math.log(_MIN_TOP_RHO_C)
     else:
         theta = math.log(max(rho_guess, 1e-300))
-        t_min, t_max = -700.0, 700.0
+        t_min, t_max = -700.0, 150.0  # rho_b up to ~1e65: beyond, w**5 would overflow
     lo, hi = t_min, t_max
     checked_ends = False
     for _ in range(400):
