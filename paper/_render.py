@@ -8,6 +8,7 @@ the project's machines, so the executable is given explicitly.
 
 from __future__ import annotations
 
+import concurrent.futures
 import os
 from collections.abc import Iterable
 from pathlib import Path
@@ -81,12 +82,20 @@ def render_pngs(html_files: Iterable[Path], *, timeout_ms: float = 60_000.0) -> 
     RuntimeError
         If Chromium cannot be started (missing executable).
     """
-    from playwright.sync_api import sync_playwright
-
     if not Path(CHROMIUM).exists():
         raise RuntimeError(
             f"Chromium not found at {CHROMIUM}: install it (`make chromium`) or set MUI_CHROMIUM"
         )
+    files = [Path(f) for f in html_files]
+    # Playwright's sync API refuses to run in a thread that has a running asyncio
+    # loop (a Panel/Tornado server, Jupyter, an earlier test): use a fresh thread.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(_render_pngs, files, timeout_ms).result()
+
+
+def _render_pngs(html_files: list[Path], timeout_ms: float) -> list[Path]:
+    from playwright.sync_api import sync_playwright
+
     out: list[Path] = []
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=list(CHROMIUM_ARGS))
