@@ -19,6 +19,7 @@ import numpy as np
 
 from . import _kernels as K
 from . import _validation as v
+from ._results import ProfileArrays
 from .critical_height import top_reduced_friction_scalar
 from .errors import ParameterError
 from .rheology import GLASS_BEADS, Rheology
@@ -42,7 +43,7 @@ def _too_fast(alpha, epsilon, Lambda):
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class PlaneShearResult:
+class PlaneShearResult(ProfileArrays):
     r"""Steady plane-shear profile (returned by :func:`plane_shear`).
 
     Arrays run from the fixed plate (``y[0] = 0``) to the moving plate
@@ -102,14 +103,7 @@ class PlaneShearResult:
     Lambda_critical: float
     flowing_thickness: float
 
-    def __post_init__(self):
-        for name in ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure"):
-            getattr(self, name).setflags(write=False)
-
-    def profiles(self) -> dict[str, np.ndarray]:
-        """The profile arrays by name (``y`` first), e.g. for a table or a CSV file."""
-        names = ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure")
-        return {name: getattr(self, name) for name in names}
+    PROFILE_FIELDS = ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure")
 
     def __repr__(self) -> str:
         return (f"PlaneShearResult(Lambda={self.Lambda:g}, alpha={self.alpha:g}, "

@@ -40,6 +40,7 @@ import numpy as np
 
 from . import _kernels as K
 from . import _validation as v
+from ._results import ProfileArrays
 from .errors import NoSteadyStateError
 from .rheology import GLASS_BEADS, Rheology
 
@@ -71,7 +72,7 @@ def poiseuille_beta_range(rheology: Rheology = GLASS_BEADS) -> tuple[float, floa
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class PoiseuilleResult:
+class PoiseuilleResult(ProfileArrays):
     r"""Steady channel-flow profile over the whole gap (returned by :func:`poiseuille`).
 
     Attributes
@@ -118,14 +119,7 @@ class PoiseuilleResult:
     u_max: float
     regime: str
 
-    def __post_init__(self):
-        for name in ("y", "u", "gamma_dot", "I", "mu", "phi", "tau"):
-            getattr(self, name).setflags(write=False)
-
-    def profiles(self) -> dict[str, np.ndarray]:
-        """The profile arrays by name (``y`` first), e.g. for a table or a CSV file."""
-        names = ("y", "u", "gamma_dot", "I", "mu", "phi", "tau")
-        return {name: getattr(self, name) for name in names}
+    PROFILE_FIELDS = ("y", "u", "gamma_dot", "I", "mu", "phi", "tau")
 
     def __repr__(self) -> str:
         return (f"PoiseuilleResult(Lambda={self.Lambda:g}, beta={self.beta:g}, "
