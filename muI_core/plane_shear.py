@@ -56,8 +56,9 @@ class PlaneShearResult(ProfileArrays):
     rheology : Rheology
     y : ndarray
         Height :math:`y^* = y/H` [-]. Uniform when the whole gap flows; in the
-        localised regime :math:`y_c` is a grid point and at least half the
-        points lie in the flowing layer.
+        localised regime (and ``n >= 3``) :math:`y_c` is a grid point and at
+        least half the points lie in the flowing layer (``n = 2`` gives the
+        two plates only).
     u : ndarray
         Velocity :math:`u^* = u/U_0` [-] (Eq. 13); 0 in the static bed.
     gamma_dot : ndarray
@@ -342,4 +343,5 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
     phi = r.phi_max - r.zeta * I_arr
     return PlaneShearResult(
         Lambda, alpha, epsilon, r, y, u, gamma_dot, I_arr, mu, phi, pressure,
-        k1, y_c, regime, Lambda_critical, Lambda * (1.0 - y_c))
+        k1, y_c, regime, Lambda_critical,
+        Lambda_critical if regime == "localized" else Lambda)

@@ -59,7 +59,10 @@ def poiseuille_beta_range(rheology: Rheology = GLASS_BEADS) -> tuple[float, floa
     (beta_min, beta_max) : tuple of float
         :math:`\sqrt{2\mu_s}` (flow threshold; at or below it the channel is
         static) and :math:`\sqrt{2\mu_2}` for the full law (no steady state at
-        or above it), ``inf`` for the linear law.
+        or above it), ``inf`` for the linear law. Both are rounded to the
+        nearest float; :func:`poiseuille` classifies a given ``beta`` by exact
+        arithmetic on its float value, so at the rounded bounds themselves the
+        answer depends on the direction of that rounding.
 
     Examples
     --------
@@ -191,13 +194,7 @@ def poiseuille(Lambda, beta, rheology: Rheology = GLASS_BEADS, n: int = 401):
     r = rheology
     beta_min, beta_max = poiseuille_beta_range(r)
     excess, deficit = _exact_differences(beta, r)  # beta^2/2 - mu_s, mu_2 - beta^2/2
-    # beta itself is known to half an ulp, so beta^2/2 to ~1 ulp: within that of a
-    # threshold, take the threshold's side (beta = poiseuille_beta_range()[i] behaves
-    # as the window says: static at the lower end, no steady state at the upper one)
-    ulp = 2.0 * np.finfo(float).eps
-    if excess <= ulp * r.mu_s:
-        excess = 0.0
-    if r.law == "full" and deficit <= ulp * r.mu_2:
+    if r.law == "full" and deficit <= 0.0:
         raise NoSteadyStateError(
             "beta", beta, f"beta < sqrt(2 mu_2) = {beta_max:.6g} with the full mu(I) law",
             "the wall stress ratio beta^2/2 would exceed mu_2, the largest friction of the "
