@@ -177,9 +177,9 @@ _WIDE = 1e-3
 def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
     """(H(b) - H(a)) / (b - a), the mean of h over [a, b] (b >= a).
 
-    ``a`` may be a scalar while ``b`` is an array (one lower limit, many upper
-    limits), as for a velocity profile that starts at the bottom of the flow.
-    Equal limits give h(a).
+    With ``xp = ArrayMath``, ``b`` and ``b_c`` are arrays and ``a``, ``a_c``
+    scalars (one lower limit, many upper limits), as for a velocity profile
+    that starts at the bottom of the flow. Equal limits give h(a).
     """
     if xp is ScalarMath:
         width = b - a
@@ -191,24 +191,22 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
             for x, wt in _GL_PAIRS
         )
 
+    # arrays: one (scalar) lower limit a, many upper limits b
     b = np.asarray(b, dtype=float)
-    b_c = np.broadcast_to(np.asarray(b_c, dtype=float), b.shape)
-    a_arr = np.broadcast_to(np.asarray(a, dtype=float), b.shape)
-    a_c_arr = np.broadcast_to(np.asarray(a_c, dtype=float), b.shape)
-    width = b - a_arr
+    b_c = np.asarray(b_c, dtype=float)
+    width = b - a
     Hb = antiderivative(b, b_c, kappa, law, xp)
-    wide = width * integrand(b, b_c, kappa, law, xp) > _WIDE * Hb
-    out = np.empty(b.shape)
-    if np.any(wide):
-        if np.ndim(a) == 0 and np.ndim(a_c) == 0:  # one lower limit: H(a) once
-            Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
-        else:
-            Ha = antiderivative(a_arr[wide], a_c_arr[wide], kappa, law, xp)
-        out[wide] = (Hb[wide] - Ha) / width[wide]
-    narrow = ~wide
-    if np.any(narrow):
-        lo, lo_c, w = a_arr[narrow], a_c_arr[narrow], width[narrow]
-        r = lo[:, None] + w[:, None] * GL_NODES
-        r_c = lo_c[:, None] - w[:, None] * GL_NODES
-        out[narrow] = integrand(r, r_c, kappa, law, xp) @ GL_WEIGHTS
+    hb = integrand(b, b_c, kappa, law, xp)
+    Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = (Hb - Ha) / width
+    narrow = np.flatnonzero(width * hb <= _WIDE * Hb)
+    if narrow.size:
+        w = width[narrow]
+        out[narrow[w == 0.0]] = hb[narrow[w == 0.0]]  # equal limits: h itself
+        narrow, w = narrow[w > 0.0], w[w > 0.0]
+        if narrow.size:
+            r = a + w[:, None] * GL_NODES
+            r_c = a_c - w[:, None] * GL_NODES
+            out[narrow] = integrand(r, r_c, kappa, law, xp) @ GL_WEIGHTS
     return out
