@@ -144,6 +144,20 @@ def main(argv=None) -> int:
     print("\n'floor' is the issue's ceiling for the median; 'scipy per-point' is the baseline "
           "(quad + brentq per point,\nmeasured now; for the map extrapolated from 16 points); "
           "speed-up = baseline / muI_core.")
+    # What the cost depends on: a fixed part (root solves, Python overhead) plus a
+    # per-point part (vectorised closed forms); the map is per point only.
+    print("\ncost breakdown (median):")
+    for n_pts in (11, 401, 3201):
+        t = median_seconds(lambda n_pts=n_pts: plane_shear(100.0, 0.01, 0.01, n=n_pts), rep, 200)
+        t_full = median_seconds(lambda n_pts=n_pts: plane_shear(4.0, 0.1, 0.01, n=n_pts), rep, 200)
+        print(f"  plane_shear n={n_pts:5d}: localised {t * 1e6:7.1f} us, whole gap "
+              f"{t_full * 1e6:7.1f} us")
+    for side in (64, 256, 1024):
+        a = np.logspace(-3, 0, side)[:, None]
+        e = np.logspace(-4, 0, side)[None, :]
+        t = median_seconds(lambda a=a, e=e: lambda_critical(a, e), 3, 1)
+        print(f"  lambda_critical {side}x{side}: {t * 1e3:8.1f} ms = "
+              f"{t / side**2 * 1e9:6.0f} ns per point")
     failed = [r[0] for r in rows if r[1] > r[3]]
     if failed:
         print("ABOVE CEILING:", ", ".join(failed))
