@@ -16,7 +16,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
-import os
 import socket
 import statistics
 import subprocess
@@ -27,9 +26,12 @@ import urllib.request
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-CHROMIUM = os.environ.get("MUI_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+sys.path.insert(0, str(ROOT))
+
+from paper import _render  # noqa: E402  (the project's one Chromium configuration)
+
+CHROMIUM = _render.CHROMIUM
+CHROMIUM_ARGS = list(_render.CHROMIUM_ARGS)
 
 #: Set slider ``slider`` (found by CSS class) to successive values; resolve with
 #: the time [ms] from each change to the next change of ``source``'s data.

@@ -22,18 +22,13 @@ from pathlib import Path
 
 import pytest
 
+from paper import _render
+
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "artifacts"
-CHROMIUM = Path(os.environ.get("MUI_CHROMIUM", "/usr/bin/chromium"))
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
+# One definition of the browser for the whole project (the paper's PNG export uses it too).
+CHROMIUM = Path(_render.CHROMIUM)
+CHROMIUM_ARGS = list(_render.CHROMIUM_ARGS)
 #: Lines of a server log that mean something went wrong.
 LOG_PROBLEMS = re.compile(r"Traceback|Exception|\bERROR\b|\bCRITICAL\b|Error:")
 
