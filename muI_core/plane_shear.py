@@ -73,6 +73,11 @@ class PlaneShearResult(ProfileArrays):
         posteriori (the solution itself assumes uniform :math:`\Phi`).
     pressure : ndarray
         :math:`P^* = P/P_0 = 1 + \varepsilon\Lambda(1-y^*)` [-].
+    depth : ndarray
+        Depth below the moving plate in grain diameters, :math:`\Lambda(1-y^*)`
+        [-]. Inside a localised layer it is computed from the layer's own
+        coordinate, so it resolves layers far thinner than the rounding of
+        :math:`y^*` (e.g. :math:`\Lambda = 10^5`): plot ``u`` against it there.
     shear_stress : float
         :math:`k_1 = \tau/P_0` [-], uniform.
     y_c : float
@@ -98,13 +103,14 @@ class PlaneShearResult(ProfileArrays):
     mu: np.ndarray
     phi: np.ndarray
     pressure: np.ndarray
+    depth: np.ndarray
     shear_stress: float
     y_c: float
     regime: str
     Lambda_critical: float
     flowing_thickness: float
 
-    PROFILE_FIELDS = ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure")
+    PROFILE_FIELDS = ("y", "u", "gamma_dot", "I", "mu", "phi", "pressure", "depth")
 
     def __repr__(self) -> str:
         return (f"PlaneShearResult(Lambda={self.Lambda:g}, alpha={self.alpha:g}, "
@@ -238,7 +244,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
     Returns
     -------
     PlaneShearResult
-        Profiles ``y, u, gamma_dot, I, mu, phi, pressure`` and the scalars
+        Profiles ``y, u, gamma_dot, I, mu, phi, pressure, depth`` and the scalars
         ``shear_stress`` (:math:`k_1`), ``y_c``, ``regime``,
         ``Lambda_critical``, ``flowing_thickness``.
 
@@ -292,7 +298,8 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         I_arr = I_uniform * ones
         return PlaneShearResult(
             Lambda, alpha, epsilon, r, y, y.copy(), ones.copy(), I_arr, k1 * ones,
-            r.phi_max - r.zeta * I_arr, ones.copy(), k1, 0.0, "full", math.inf, Lambda)
+            r.phi_max - r.zeta * I_arr, ones.copy(), Lambda * (1.0 - y), k1, 0.0, "full",
+            math.inf, Lambda)
 
     el = epsilon * Lambda
     rho_crit, rho_crit_c = top_reduced_friction_scalar(alpha * epsilon, r)
@@ -319,6 +326,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         u = np.concatenate([zeros, u_layer])
         I_layer = I0 * K.reduced_inertia(rho, rho_c, law)
         I_arr = np.concatenate([zeros, I_layer])
+        depth = np.concatenate([Lambda * (1.0 - y_static), Lambda_critical * (1.0 - s)])
         k1 = mu_s * x_c
         regime = "localized"
     else:
@@ -335,6 +343,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         u = I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda * y * mean_h / (alpha * x * x_b)
         pressure = x
         I_arr = I0 * K.reduced_inertia(rho, rho_c, law)
+        depth = Lambda * (1.0 - y)
         k1 = mu_s * w_t2
         regime = "full"
 
@@ -342,6 +351,6 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
     mu = k1 / pressure
     phi = r.phi_max - r.zeta * I_arr
     return PlaneShearResult(
-        Lambda, alpha, epsilon, r, y, u, gamma_dot, I_arr, mu, phi, pressure,
+        Lambda, alpha, epsilon, r, y, u, gamma_dot, I_arr, mu, phi, pressure, depth,
         k1, y_c, regime, Lambda_critical,
         Lambda_critical if regime == "localized" else Lambda)
