@@ -173,8 +173,8 @@ def plane_shear_si(result, U0, H, P0) -> dict:
     -------
     dict
         ``y`` [m], ``u`` [m/s], ``gamma_dot`` [1/s], ``pressure`` [Pa],
-        ``shear_stress`` [Pa], ``y_c`` [m] (bottom of the flowing layer) and
-        ``flowing_thickness`` [m].
+        ``shear_stress`` [Pa], ``y_c`` [m] (bottom of the flowing layer),
+        ``flowing_thickness`` [m] and ``depth`` below the moving plate [m].
     """
     U0, H, P0 = v.positive("U0", U0), v.positive("H", H), v.positive("P0", P0)
     return {
@@ -184,7 +184,9 @@ def plane_shear_si(result, U0, H, P0) -> dict:
         "pressure": np.asarray(result.pressure) * P0,
         "shear_stress": result.shear_stress * P0,
         "y_c": result.y_c * H,
-        "flowing_thickness": (1.0 - result.y_c) * H,
+        # from the thickness in grain diameters (d = H / Lambda), not from the rounded y_c
+        "flowing_thickness": result.flowing_thickness * H / result.Lambda,
+        "depth": np.asarray(result.depth) * H / result.Lambda,
     }
 
 
