@@ -34,6 +34,7 @@ import muI_core as core  # noqa: E402
 from app import markup, sessions  # noqa: E402
 from app.equations import EQUATIONS_MARKDOWN  # noqa: E402
 from app.lesson_panel import LessonPanel  # noqa: E402
+from app.nonlocal_panel import NonlocalPanel  # noqa: E402
 from app.plots import ProfileFigures  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
@@ -78,6 +79,7 @@ class Explorer(pn.viewable.Viewer):
         self.views = {cls.name: cls(s) for key in core.CONFIGURATIONS
                       for cls in VIEWS[key].extra_views}
         self._build_widgets()
+        self.nonlocal_panel = NonlocalPanel(self)  # the model switch and the log view
         self._build_layout()
         # Direct assignments (tests, scripts) redraw at once; a change through
         # state.commit redraws once, when its revision moves (see _refresh).
@@ -156,7 +158,8 @@ class Explorer(pn.viewable.Viewer):
             css_classes=["rheology-card"])
         self.sidebar = pn.Column(
             pn.pane.Markdown("## μ(I) explorer\nExact steady μ(I) flows", margin=(0, 10)),
-            self.configuration, self.units, *self.sliders.values(), self.si_card, rheology_card,
+            self.configuration, self.units, *self.sliders.values(), self.nonlocal_panel.controls,
+            self.si_card, rheology_card,
             pn.Row(self.reset_button, self.download),
             width=SIDEBAR_WIDTH, styles={"background": "#f5f6f8", "border-radius": "6px"},
             css_classes=["sidebar"], scroll=False)
@@ -195,7 +198,8 @@ class Explorer(pn.viewable.Viewer):
         self.lessons = LessonPanel(self)  # its ?lesson=&step= are read by sync_with_url
         self.copy_python = CopyAsPython(self)
         self.main = pn.Column(self.history_slot, self.lessons, self.url_alert, self.message,
-                              self.status, self.profile_pane, *self.view_panes.values(),
+                              self.status, self.profile_pane, self.nonlocal_panel.pane,
+                              *self.view_panes.values(),
                               self.copy_python, self.equations,
                               sizing_mode="stretch_width", min_width=600)
         self._layout = pn.Row(self.sidebar, self.main, sizing_mode="stretch_width")
@@ -267,6 +271,7 @@ class Explorer(pn.viewable.Viewer):
             self.profiles.source.data = {k: [] for k in self.profiles.source.data}
             self.solution = None
             self.status.object = "<b>No profile to show</b> (see the message above)."
+        self.nonlocal_panel.show(sol, entry)
         self.download.filename = f"muI_{key}_profiles.csv"
         # Messages.
         messages = [s.refusal] if s.refusal else []

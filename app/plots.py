@@ -49,6 +49,9 @@ MARK_STYLES: dict[str, dict] = {
     "static": {"fill": dict(fill_color=STATIC_FILL, fill_alpha=0.3), "edges": True,
                "legend": ""},
     "plug": {"fill": dict(fill_color=PLUG_FILL, fill_alpha=0.25), "edges": True, "legend": ""},
+    # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views
+    "creep": {"fill": dict(fill_color=Colorblind8[6], fill_alpha=0.15), "edges": True,
+              "legend": ""},
     "ill_posed": {"fill": dict(fill_alpha=0.0, hatch_pattern="/", hatch_color=COLORS["flag"],
                                hatch_alpha=0.35, hatch_scale=10, hatch_weight=1.2),
                   "edges": False, "legend": "ill-posed μ(I) (hatched)"},

@@ -1,8 +1,10 @@
 r""""Copy as Python": the :mod:`muI_core` code that reproduces the explorer's current state.
 
 :func:`python_snippet` writes a self-contained script: the rheology with all its fields,
-the configuration's solver called with every dimensionless number by keyword (``repr`` of
-each float, so the values round-trip exactly), the grid size ``n`` the page uses, and
+the configuration's solver of the page's model (``Configuration.solver(kind)``: local
+μ(I), or the nonlocal NGF solver with its amplitude ``A`` and ``form``) called with every
+dimensionless number by keyword (``repr`` of each float, so the values round-trip
+exactly), the grid size ``n`` the page uses, and
 ``print`` lines for the regime and every scalar the result carries. Everything comes from
 the configuration's entry in :data:`muI_core.CONFIGURATIONS` (its solver and its numbers),
 so a new configuration needs nothing here. In SI mode the script also lists the SI inputs
@@ -32,7 +34,7 @@ __all__ = ["python_snippet", "headline_scalars"]
 
 def headline_scalars(result) -> tuple[str, ...]:
     """Names of the float fields of a result that are outputs (not its input numbers)."""
-    inputs = {"Lambda", "alpha", "epsilon", "beta", "theta"}
+    inputs = {"Lambda", "alpha", "epsilon", "beta", "theta", "A"}
     return tuple(f.name for f in dataclasses.fields(result)
                  if f.name not in inputs and isinstance(getattr(result, f.name), float))
 
@@ -58,8 +60,12 @@ def python_snippet(state: ExplorerState) -> str:
         Python source; it needs only ``muI_core``.
     """
     entry = core.CONFIGURATIONS[state.configuration]
-    solver = entry.solve.__name__
-    numbers = ", ".join(f"{q.name}={getattr(state.numbers, q.name)!r}" for q in entry.numbers)
+    kind = state.model if entry.solver(state.model) is not None else "local"
+    solver = entry.solver(kind).__name__
+    numbers = ", ".join(f"{q.name}={getattr(state.numbers, q.name)!r}"
+                        for q in entry.inputs(kind))
+    if kind == "nonlocal":
+        numbers += f", form={state.form!r}"
     body = [_rheology_line(state)]
     if state.units == "si":
         si = ", ".join(f"{q.name} = {getattr(state.si, q.name)!r} {q.unit.strip('[-]')}".rstrip()
@@ -67,7 +73,8 @@ def python_snippet(state: ExplorerState) -> str:
         body.append(f"# SI inputs of the page: {si}; the numbers below are what they give.")
     body.append(f"r = {solver}({numbers}, rheology=rheology, n={PROFILE_POINTS})")
     body.append('print(f"regime: {r.regime}")')
-    result = state.solve().result
+    solution = state.solve()
+    result = solution.result if kind == "local" else solution.nonlocal_result
     if result is not None:
         body += [f'print(f"{name} = {{r.{name}:.10g}}")' for name in headline_scalars(result)]
     names = ["Rheology", solver]

@@ -13,6 +13,16 @@ Examples
 ('flowing', True)
 >>> solve("inclined_plane", {"theta": 35.0, "Lambda": 20.0}, core.GLASS_BEADS).message[:16]
 'No steady state:'
+
+In the nonlocal model (``model="nonlocal"``) the entry's ``nonlocal_solve`` is run beside
+the local solver: the local result stays the reference (``result``), the nonlocal one is
+``nonlocal_result``, its profiles are ``nonlocal_profile`` and its marks (``"creep"``...)
+are the ones shown:
+
+>>> sol = solve("plane_shear", {"Lambda": 20.0, "alpha": 0.158, "epsilon": 0.00736,
+...                            "A": 0.48}, core.GLASS_BEADS, model="nonlocal")
+>>> sol.regime, sorted(sol.regions())
+('localized', ['creep', 'ill_posed', 'static'])
 """
 
 from __future__ import annotations
@@ -20,6 +30,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
+import itertools
 import warnings
 
 import numpy as np
@@ -28,13 +39,18 @@ import muI_core as core
 from app import markup, status
 from app.views import VIEWS
 
-__all__ = ["PROFILE_POINTS", "PROFILE_COLUMNS", "Solution", "solve", "error_text"]
+__all__ = ["PROFILE_POINTS", "PROFILE_COLUMNS", "NONLOCAL_COLUMNS", "Solution", "solve",
+           "error_text"]
 
 #: Number of grid points of every profile.
 PROFILE_POINTS = 401
 
 #: Columns of :attr:`Solution.profile` (what the profile figures plot).
 PROFILE_COLUMNS = ("y", "u", "phi", "mu", "I", "u_linear", "phi_flagged")
+
+#: Columns of :attr:`Solution.nonlocal_profile` (the nonlocal overlay and its log views),
+#: on the nonlocal solver's own uniform grid; ``gamma_dot`` is ``|γ̇*|``.
+NONLOCAL_COLUMNS = ("y", "u", "phi", "mu", "I", "gamma_dot")
 
 
 def error_text(err: BaseException) -> str:
@@ -75,6 +91,16 @@ class Solution:
         False when the solver refuses the input (invalid rheology, a value the
         core rejects or fails on): a change leading there is refused as a whole.
         A state without a steady state is valid (the physics has no answer).
+    model : {"local", "nonlocal"}
+        The model shown (a ``kind`` of :meth:`muI_core.Configuration.solver`).
+    nonlocal_result : FlowResult or None
+        The nonlocal (NGF) result in the nonlocal model (``result`` is then the local
+        reference), else None; :attr:`regime` and :meth:`regions` are then its own.
+    nonlocal_profile : dict of ndarray or None
+        Columns :data:`NONLOCAL_COLUMNS` of the nonlocal result (its own grid: the local
+        one may hold extra nodes at yield points).
+    nonlocal_si : dict or None
+        Its SI outputs (the entry's ``to_si``) in SI mode.
     """
 
     configuration: str
@@ -87,6 +113,10 @@ class Solution:
     si: dict | None = None
     parameters: dict[str, object] = dataclasses.field(default_factory=dict)
     valid: bool = True
+    model: str = "local"
+    nonlocal_result: object | None = None
+    nonlocal_profile: dict[str, np.ndarray] | None = None
+    nonlocal_si: dict | None = None
 
     @property
     def status_html(self) -> str:
@@ -94,8 +124,9 @@ class Solution:
         return markup.status_html(self.status)
 
     def regions(self) -> dict[str, np.ndarray]:
-        """The result's named masks (``{}`` without a result)."""
-        return {} if self.result is None else self.result.regions()
+        """The shown model's named masks (``{}`` without a result)."""
+        shown = self.nonlocal_result if self.nonlocal_result is not None else self.result
+        return {} if shown is None else shown.regions()
 
     def to_csv(self) -> str:
         """The plotted profile as CSV text, with the parameters as ``#`` comment lines.
@@ -103,7 +134,11 @@ class Solution:
         Columns: ``y*``, ``u*`` (scaled as the configuration's axes say, written in a
         comment line), ``Phi``, ``mu``, ``I``, the reference velocity if the
         configuration has one, then one 0/1 column per mark (``static``, ``plug``,
-        ``ill_posed``...), and in SI mode ``y [m]`` and ``u [m/s]``.
+        ``ill_posed``...), and in SI mode ``y [m]`` and ``u [m/s]``. In the nonlocal
+        model the NGF columns follow (``u*_nonlocal``, ``Phi_nonlocal``, ``mu_nonlocal``,
+        ``I_nonlocal``, ``gamma_dot*_nonlocal``, its marks as ``nonlocal_creep``...,
+        and in SI mode ``u_nonlocal [m/s]``) on their own grid ``y*_nonlocal``: the
+        shorter of the two tables ends in empty cells.
         """
         buf = io.StringIO()
         for key, value in self.parameters.items():
@@ -123,15 +158,32 @@ class Solution:
         label = VIEWS[self.configuration].reference_label
         if label and np.isfinite(self.profile["u_linear"]).any():
             columns["u*_linearised"] = self.profile["u_linear"]
-        columns.update({name: mask.astype(float) for name, mask in self.regions().items()})
+        columns.update({name: mask.astype(float)
+                        for name, mask in self.result.regions().items()})
         if self.si is not None:
             columns["y [m]"] = self.si["y"]
             columns["u [m/s]"] = self.si["u"]
+        if self.nonlocal_result is not None:
+            columns.update(_nonlocal_columns(self.nonlocal_result, self.nonlocal_profile,
+                                             self.nonlocal_si))
         writer = csv.writer(buf, lineterminator="\n")
         writer.writerow(columns)
-        for row in zip(*columns.values(), strict=True):
-            writer.writerow([repr(float(v)) for v in row])
+        for row in itertools.zip_longest(*columns.values(), fillvalue=None):
+            writer.writerow(["" if v is None else repr(float(v)) for v in row])
         return buf.getvalue()
+
+
+def _nonlocal_columns(result, profile, si) -> dict[str, np.ndarray]:
+    """The CSV columns of the nonlocal result (after the local ones)."""
+    columns = {"y*_nonlocal": profile["y"], "u*_nonlocal": profile["u"],
+               "Phi_nonlocal": profile["phi"], "mu_nonlocal": profile["mu"],
+               "I_nonlocal": profile["I"],
+               "gamma_dot*_nonlocal": profile["gamma_dot"]}
+    columns.update({f"nonlocal_{name}": mask.astype(float)
+                    for name, mask in result.regions().items()})
+    if si is not None:
+        columns["u_nonlocal [m/s]"] = si["u"]
+    return columns
 
 
 def _failed(configuration: str, message: str, parameters: dict, valid: bool) -> Solution:
@@ -140,8 +192,8 @@ def _failed(configuration: str, message: str, parameters: dict, valid: bool) -> 
 
 
 def solve(configuration: str, numbers: dict[str, float], rheology: core.Rheology | Exception,
-          si_inputs: dict[str, float] | None = None, parameters: dict | None = None
-          ) -> Solution:
+          si_inputs: dict[str, float] | None = None, parameters: dict | None = None, *,
+          model: str = "local", form: str = next(iter(core.NGF_FORMS))) -> Solution:
     """Solve ``configuration`` at ``numbers``; never raises.
 
     Parameters
@@ -149,13 +201,17 @@ def solve(configuration: str, numbers: dict[str, float], rheology: core.Rheology
     configuration : str
         A key of :data:`muI_core.CONFIGURATIONS` (and of :data:`app.views.VIEWS`).
     numbers : dict
-        Its dimensionless numbers by name (extra names are ignored).
+        Its dimensionless numbers by name, and those of the model (``A``); extra names
+        are ignored.
     rheology : Rheology or Exception
         The rheology, or the error that building it raised (reported as invalid).
     si_inputs : dict, optional
         Its SI inputs by name: the SI outputs and the SI line are added.
     parameters : dict, optional
         Every input of the state, kept for the CSV header.
+    model : {"local", "nonlocal"}, optional
+        ``"nonlocal"`` also runs the entry's nonlocal solver (``Configuration.solver``), with
+        the NGF ``form``; a failure of either solver refuses the state (``valid=False``).
     """
     parameters = parameters or {}
     if isinstance(rheology, Exception):
@@ -166,13 +222,18 @@ def solve(configuration: str, numbers: dict[str, float], rheology: core.Rheology
         warnings.simplefilter("ignore")
         try:
             sol = _solve(configuration, entry, view, own, rheology, si_inputs, parameters)
+            if model != "local":
+                sol = _with_model(sol, entry, view, model, form, numbers, rheology, si_inputs)
         except core.NoSteadyStateError as err:
             return _failed(configuration, view.no_steady_state(err, own, rheology), parameters,
                            True)
         except Exception as err:  # shown on the page; the change is refused
             return _failed(configuration, f"Invalid input: {error_text(err)}.", parameters,
                            False)
-    if not all(np.all(np.isfinite(sol.profile[k])) for k in ("y", "u", "phi", "mu", "I")):
+    profiles = [(sol.profile, ("y", "u", "phi", "mu", "I"))]
+    if sol.nonlocal_profile is not None:
+        profiles.append((sol.nonlocal_profile, NONLOCAL_COLUMNS))
+    if not all(np.all(np.isfinite(p[k])) for p, names in profiles for k in names):
         return _failed(configuration, "the solver returned non-finite values for these inputs",
                        parameters, False)
     return sol
@@ -193,3 +254,23 @@ def _solve(key, entry, view, numbers, rheology, si_inputs, parameters) -> Soluti
     text += status.ill_posed_note(r)
     return Solution(key, r, profile, r.regime, text, message=words.message,
                     severity=words.severity, parameters=parameters, si=si)
+
+
+def _with_model(sol: Solution, entry, view, model, form, numbers, rheology, si_inputs
+                ) -> Solution:
+    """``sol`` (the local solution) with the ``model``'s result beside it, and its words."""
+    solver = entry.solver(model)
+    if solver is None:
+        return dataclasses.replace(sol, message=f"{entry.title} has no {model} model here: "
+                                   "the local μ(I) profile is shown.", severity="warning")
+    inputs = {q.name: float(numbers[q.name]) for q in entry.inputs(model)}
+    r, nr = sol.result, solver(**inputs, rheology=rheology, form=form, n=PROFILE_POINTS)
+    profile = {"y": nr.y, "u": nr.u, "phi": nr.phi, "mu": nr.mu, "I": nr.I,
+               "gamma_dot": np.abs(nr.gamma_dot)}
+    words = view.nonlocal_status(nr, r, inputs, rheology)
+    si = None if si_inputs is None else entry.to_si(nr, **si_inputs)
+    return dataclasses.replace(
+        sol, model=model, nonlocal_result=nr, nonlocal_profile=profile, nonlocal_si=si,
+        regime=nr.regime, status=sol.status + words.text,
+        message=words.message or sol.message,
+        severity=words.severity if words.message else sol.severity)

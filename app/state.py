@@ -88,6 +88,11 @@ CUSTOM = "custom"
 CONFIGURATION_CHOICES = {VIEWS[key].label: key for key in core.CONFIGURATIONS}
 LAWS = {"full (Eq. 3)": "full", "linearised (Eq. 4)": "linear"}
 UNIT_MODES = {"dimensionless": "dimensionless", "SI": "si"}
+#: Button label -> steady model (a ``kind`` of ``Configuration.solver``).
+MODELS = {"local μ(I)": "local", "nonlocal (NGF)": "nonlocal"}
+#: Button label -> steady form of the NGF fluidity equation (``muI_core.NGF_FORMS``).
+NGF_FORM_CHOICES = {f"{key} ({form.source.split(',')[0]})": key
+                    for key, form in core.NGF_FORMS.items()}
 
 
 def _fmt(x: float, digits: int = 3) -> str:
@@ -263,6 +268,8 @@ def _slots(groups: str, skip: set[str] = frozenset()) -> dict[str, core.Quantity
 
 
 _NUMBERS = _slots("numbers")
+#: The nonlocal model's extra inputs (the amplitude A), numbers of every configuration.
+_NONLOCAL = _slots("nonlocal_numbers", skip=set(_NUMBERS))
 #: An SI quantity that is also a number (the slope in degrees) is the number's slot.
 _SI = _slots("si_quantities", skip=set(_NUMBERS))
 
@@ -276,7 +283,7 @@ class FlowNumbers(param.Parameterized):
     example (glass beads, d = 0.5 mm, P0 = 1 kPa, U0 = 0.1 m/s, H = 1 cm).
     """
 
-    url_parameters = tuple(_NUMBERS)
+    url_parameters = (*_NUMBERS, *_NONLOCAL)
 
 
 class PhysicalUnits(param.Parameterized):
@@ -299,7 +306,7 @@ class PhysicalUnits(param.Parameterized):
         return core.channel_numbers(self.K, self.P0, self.H, self.d, self.rho_s)
 
 
-for _cls, _quantities in ((FlowNumbers, _NUMBERS), (PhysicalUnits, _SI)):
+for _cls, _quantities in ((FlowNumbers, {**_NUMBERS, **_NONLOCAL}), (PhysicalUnits, _SI)):
     for _name, _q in _quantities.items():
         _cls.param.add_parameter(_name, _parameter(_q))
 
@@ -329,8 +336,12 @@ class ExplorerState(param.Parameterized):
     si = param.ClassSelector(class_=PhysicalUnits, doc="SI inputs.")
     revision = param.Integer(default=0, doc="Counts the changes applied or refused as a whole.")
     refusal = param.String(default="", doc="Why the last change was refused ('' if it applied).")
+    model = param.Selector(default="local", objects=MODELS,
+                           doc="Steady model: local mu(I), or nonlocal granular fluidity (NGF).")
+    form = param.Selector(default=next(iter(core.NGF_FORMS)), objects=NGF_FORM_CHOICES,
+                          doc="Steady form of the NGF fluidity equation (muI_core.NGF_FORMS).")
 
-    url_parameters = ("configuration", "units")
+    url_parameters = ("configuration", "units", "model", "form")
 
     def __init__(self, **params):
         params.setdefault("rheology", RheologyParameters())
@@ -620,6 +631,7 @@ class ExplorerState(param.Parameterized):
             rheology = err
         numbers = {name: getattr(self.numbers, name) for name in FlowNumbers.url_parameters}
         si = self.si_inputs() if self.units == "si" else None
-        sol = solve(self.configuration, numbers, rheology, si, params)
+        sol = solve(self.configuration, numbers, rheology, si, params, model=self.model,
+                    form=self.form)
         self._solved = (key, sol)
         return sol

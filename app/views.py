@@ -28,8 +28,9 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 import muI_core as core
-from app import status
-from app.extra_views import BetaView, FlowRuleView, RegimeMap
+from app import nonlocal_status, status
+from app.extra_views import RegimeMap
+from app.nonlocal_views import NonlocalBetaView, NonlocalFlowRuleView
 
 __all__ = ["FlowWindow", "ConfigurationView", "VIEWS"]
 
@@ -92,6 +93,9 @@ class ConfigurationView:
     legend_locations : mapping
         Legend position in the velocity (``"u"``) and packing-fraction (``"phi"``) plots,
         where its profiles leave room.
+    nonlocal_status : callable
+        ``nonlocal_status(nonlocal_result, local_result, numbers, rheology) -> Status``:
+        the sentences of the nonlocal model (:mod:`app.nonlocal_status`).
     """
 
     label: str
@@ -105,6 +109,7 @@ class ConfigurationView:
     extra_views: tuple[type, ...] = ()
     legend_locations: Mapping[str, str] = dataclasses.field(
         default_factory=lambda: {"u": "bottom_right", "phi": "bottom_left"})
+    nonlocal_status: Callable[..., status.Status] = nonlocal_status.generic
 
 
 #: The app registry: the same keys as :data:`muI_core.CONFIGURATIONS`.
@@ -113,31 +118,37 @@ VIEWS: Mapping[str, ConfigurationView] = {
         label="plane shear",
         status=status.plane_shear,
         si_status=status.plane_shear_si,
-        region_labels={"static": "static bed", "full": "whole gap sheared"},
+        region_labels={"static": "static bed", "full": "whole gap sheared",
+                       "creep": "creeping bed"},
         extra_views=(RegimeMap,),
+        nonlocal_status=nonlocal_status.plane_shear,
     ),
     "poiseuille": ConfigurationView(
         label="Poiseuille",
         status=status.poiseuille,
         si_status=status.poiseuille_si,
         no_steady_state=status.poiseuille_no_steady_state,
-        region_labels={"plug": "plug", "static": "static channel"},
+        region_labels={"plug": "plug", "static": "static channel",
+                       "creep": "creeping plug"},
         reference=_bingham_velocity,
         reference_label="linearised (Bingham)",
         window=FlowWindow("beta", core.poiseuille_beta_range,
                           "β = √(−KH/P0): flows in [√(2μs), √(2μ₂)) = [{lo}, {hi})"),
-        extra_views=(BetaView,),
+        extra_views=(NonlocalBetaView,),
         legend_locations={"u": "center_left", "phi": "center_left"},
+        nonlocal_status=nonlocal_status.poiseuille,
     ),
     "inclined_plane": ConfigurationView(
         label="inclined plane",
         status=status.inclined_plane,
         si_status=status.inclined_plane_si,
         no_steady_state=status.inclined_plane_no_steady_state,
-        region_labels={"static": "at rest (θ ≤ θs)", "flowing": "flowing layer"},
+        region_labels={"static": "layer at rest", "flowing": "flowing layer",
+                       "creep": "creeping"},
         window=FlowWindow("theta", core.inclined_plane_theta_range,
                           "θ [°]: flows in (θs, θ₂) = ({lo}°, {hi}°)"),
-        extra_views=(FlowRuleView,),
+        extra_views=(NonlocalFlowRuleView,),
         legend_locations={"u": "bottom_right", "phi": "top_left"},
+        nonlocal_status=nonlocal_status.inclined_plane,
     ),
 }

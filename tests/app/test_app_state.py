@@ -321,7 +321,7 @@ def test_query_of_the_state_holds_only_finite_numbers():
     query = s.query()
     assert query["Lambda"] == "30.0" and query["zeta"] == "0.2"
     assert all(math.isfinite(float(v)) for k, v in query.items()
-               if k not in ("configuration", "units", "law"))
+               if k not in ("configuration", "units", "law", "model", "form"))
 
 
 def _si_consistent(s: ExplorerState) -> bool:
