@@ -68,6 +68,9 @@ QUANTITIES = frozenset({
     "Lambda_critical", "y_c", "shear_stress", "flowing_thickness", "fit_constant",
     "asymptotic_constant", "fit_Lambda_critical", "fit_error_percent", "u_max", "u_max_linear",
     "u_max_excess_percent", "plug_half_width", "beta_min", "beta_max", "K_min", "Lambda", "beta",
+    # the nonlocal (NGF) model and the incline
+    "creep_length", "creep_decades", "nonlocal_shear_stress", "froude", "nonlocal_froude",
+    "h_stop", "h_stop_pouliquen", "pouliquen_froude",
 })
 
 _LESSON_FIELDS = {"title": str, "summary": str, "steps": list}
@@ -158,6 +161,23 @@ def _error_map(sol: Solution) -> Highlight | None:
                                        "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
 
 
+def _creep(sol: Solution) -> Highlight | None:
+    r = sol.nonlocal_result
+    if r is None or not r.regions()["creep"].any():
+        return None
+    y = r.y[r.regions()["creep"]]
+    return Highlight(kind="y_band", bottom=float(y[0]), top=float(y[-1]),
+                     text=f"the creeping zone, {y[0]:.3f} ≤ y* ≤ {y[-1]:.3f} (purple), "
+                          "and the log view below the profiles")
+
+
+def _h_stop(sol: Solution) -> Highlight | None:
+    if sol.configuration != "inclined_plane":
+        return None
+    return Highlight(kind="none", text="the flow-rule view: h_stop(θ)/d measured by Pouliquen "
+                                       "(orange) and, in the nonlocal model, of NGF (purple)")
+
+
 #: Named regions and lines a step can highlight: name -> resolver (None: absent here).
 REGIONS: Mapping[str, Callable[[Solution], Highlight | None]] = MappingProxyType({
     "static_bed": _static_bed,
@@ -167,6 +187,8 @@ REGIONS: Mapping[str, Callable[[Solution], Highlight | None]] = MappingProxyType
     "u_max": _u_max,
     "mu_s": _mu_s,
     "error_map": _error_map,
+    "creep": _creep,
+    "h_stop": _h_stop,
 })
 
 

@@ -39,15 +39,16 @@ class NonlocalPanel:
         radio = pn.widgets.RadioButtonGroup
         self.model = explorer._choice(radio, state, "model", "Model", color="primary")
         self.sliders = {
-            name: ParameterSlider(state.numbers, name, f"{q.symbol}: {q.description}",
+            name: ParameterSlider(state.numbers, name, f"{q.symbol}: {q.description.split(':')[0]}",
                                   log=q.scale == "log", key=f"ngf-{name.lower()}",
                                   commit=explorer._commit)
             for name, q in _nonlocal_quantities().items()}
         self.form = explorer._choice(radio, state, "form", "NGF form")
         self.note = pn.pane.Markdown(
-            "Nonlocal granular fluidity (Henann & Kamrin 2013; Kamrin & Henann 2015): the "
-            "fluidity spreads over A grain diameters. A → 0 gives back local μ(I) with the "
-            "linearised law.", margin=(0, 10), styles={"font-size": "12px"}, visible=False)
+            "Nonlocal granular fluidity: the fluidity spreads over about A grain diameters "
+            "(0.48 for glass beads); A → 0 gives back local μ(I) with the linearised law. "
+            "Forms: kh2015 (Kamrin & Henann 2015, with flow thresholds and h_stop), hk2013 "
+            "(Henann & Kamrin 2013).", margin=(0, 10), styles={"font-size": "12px"}, visible=False)
         self.controls = pn.Card(self.model, *self.sliders.values(), self.form, self.note,
                                 title="Model", sizing_mode="stretch_width",
                                 css_classes=["model-card"])

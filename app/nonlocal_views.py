@@ -148,6 +148,10 @@ class NonlocalProfiles:
             self._style("local")
             return
         self._style("nonlocal")
+        label = self.profiles.fig_u.yaxis[0].axis_label  # the configuration's y axis
+        for fig in (self.fig_u, self.fig_rate):
+            if fig.yaxis[0].axis_label != label:
+                fig.yaxis[0].axis_label = label
         p, r = solution.nonlocal_profile, solution.result
         self.source.data = {k: np.asarray(p[k], dtype=float)
                             for k in ("y", "u", "phi", "mu", "I")}
@@ -222,26 +226,26 @@ class NonlocalBetaView(BetaView):
         self._threshold_key = key
         beta_c = [core.nonlocal_flow_threshold(L, rheology, A, form) for L in self.Lambda_grid]
         self.threshold.data = {"Lambda": self.Lambda_grid, "beta_c": np.array(beta_c)}
-        ends = [self.Lambda_grid[0], self.Lambda_grid[-1]]
-        self.local_threshold.data = {"Lambda": ends,
-                                     "beta_c": [math.sqrt(2.0 * rheology.mu_s)] * 2}
 
     def show(self, solution, rheology: core.Rheology) -> None:
-        """The local β view, and in the nonlocal model β_c(Λ) at the current Λ."""
+        """The local β view, and in the nonlocal model β_c(Λ) at the current Λ and over Λ."""
         super().show(solution, rheology)
         params = solution.parameters
-        self.refresh_threshold(params["A"], params["form"], rheology)
+        local = [math.sqrt(2.0 * rheology.mu_s)] * 2
+        if list(self.local_threshold.data["beta_c"]) != local:
+            self.local_threshold.data = {"Lambda": self.Lambda_grid[[0, -1]], "beta_c": local}
         self.threshold_point.data = {"Lambda": [params["Lambda"]], "beta": [params["beta"]]}
-        shown = solution.nonlocal_result is not None
-        self.threshold_line.visible = shown
+        nr = solution.nonlocal_result
+        shown = nr is not None
+        self.threshold_line.visible = self.threshold_label.visible = shown
         for span in self.threshold_spans:
             span.visible = shown
-        self.threshold_label.visible = shown
-        if shown:
-            beta_c = solution.nonlocal_result.flow_threshold
-            for span in self.threshold_spans:
-                span.location = beta_c
-            self.threshold_label.x = beta_c
+        if not shown:
+            return
+        self.refresh_threshold(params["A"], params["form"], rheology)
+        for span in self.threshold_spans:
+            span.location = nr.flow_threshold
+        self.threshold_label.x = nr.flow_threshold
 
 
 class NonlocalFlowRuleView(FlowRuleView):

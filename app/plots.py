@@ -205,7 +205,7 @@ class ProfileFigures:
             self._show_references(solution, rheology)
 
     def _show_regions(self, solution, view) -> None:
-        y = np.asarray(solution.profile["y"])
+        y = np.asarray(solution.region_y)
         edges, label = [], None
         for name, mask in solution.regions().items():
             y0, y1 = intervals(y, mask)

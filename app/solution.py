@@ -22,7 +22,7 @@ are the ones shown:
 >>> sol = solve("plane_shear", {"Lambda": 20.0, "alpha": 0.158, "epsilon": 0.00736,
 ...                            "A": 0.48}, core.GLASS_BEADS, model="nonlocal")
 >>> sol.regime, sorted(sol.regions())
-('localized', ['creep', 'ill_posed', 'static'])
+('localized', ['creep', 'static'])
 """
 
 from __future__ import annotations
@@ -77,7 +77,8 @@ class Solution:
         ``phi_flagged``: Φ where it departs from Φmax by more than
         :data:`app.status.PHI_TOLERANCE`, else NaN).
     regime : str
-        ``result.regime``, or ``"none"``.
+        The shown model's ``regime`` (``nonlocal_result.regime`` in the nonlocal model),
+        or ``"none"``.
     status : str
         The regime in words (plain text; ``**bold**`` and ``<br>`` kept by :attr:`status_html`).
     message : str
@@ -124,9 +125,22 @@ class Solution:
         return markup.status_html(self.status)
 
     def regions(self) -> dict[str, np.ndarray]:
-        """The shown model's named masks (``{}`` without a result)."""
-        shown = self.nonlocal_result if self.nonlocal_result is not None else self.result
-        return {} if shown is None else shown.regions()
+        """The shown model's named masks along :attr:`region_y` (``{}`` without a result).
+
+        In the nonlocal model: the nonlocal result's, without ``"ill_posed"`` (that mask says
+        where the *local* equations would be ill-posed at the NGF state; the status's note
+        on the local profile stays).
+        """
+        if self.nonlocal_result is not None:
+            return {name: mask for name, mask in self.nonlocal_result.regions().items()
+                    if name != "ill_posed"}
+        return {} if self.result is None else self.result.regions()
+
+    @property
+    def region_y(self) -> np.ndarray:
+        """The grid of :meth:`regions` (the nonlocal solver's own in the nonlocal model)."""
+        shown = self.nonlocal_profile if self.nonlocal_profile is not None else self.profile
+        return shown["y"]
 
     def to_csv(self) -> str:
         """The plotted profile as CSV text, with the parameters as ``#`` comment lines.

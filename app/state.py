@@ -91,8 +91,7 @@ UNIT_MODES = {"dimensionless": "dimensionless", "SI": "si"}
 #: Button label -> steady model (a ``kind`` of ``Configuration.solver``).
 MODELS = {"local μ(I)": "local", "nonlocal (NGF)": "nonlocal"}
 #: Button label -> steady form of the NGF fluidity equation (``muI_core.NGF_FORMS``).
-NGF_FORM_CHOICES = {f"{key} ({form.source.split(',')[0]})": key
-                    for key, form in core.NGF_FORMS.items()}
+NGF_FORM_CHOICES = list(core.NGF_FORMS)
 
 
 def _fmt(x: float, digits: int = 3) -> str:

@@ -12,6 +12,7 @@ import inspect
 import math
 import re
 
+import numpy as np
 import pytest
 
 import muI_core as core
@@ -63,6 +64,37 @@ def _exact(s):
     return float(core.lambda_critical(s.numbers.alpha, s.numbers.epsilon, _rheology(s)))
 
 
+def _nonlocal_shear(s):
+    n = s.numbers
+    return core.nonlocal_plane_shear(n.Lambda, n.alpha, n.epsilon, _rheology(s), A=n.A,
+                                     form=s.form)
+
+
+def _creep_decades(s):
+    """Decades u* falls from the yield line y_c to the first node above the fixed plate."""
+    r = _nonlocal_shear(s)
+    return math.log10(float(np.interp(r.y_c, r.y, r.u)) / r.u[1])
+
+
+def _pouliquen_h_stop(s):
+    """Pouliquen (1999), Eq. 2: h_stop = L (tan θ2 − tan θ)/(tan θ − tan θ1), in grains d
+    (glass beads: L = 0.825 mm, θ1 = 20.9°, θ2 = 32.76°, d = 0.53 mm, Jop et al. 2005)."""
+    rule, t = core.POULIQUEN_GLASS_BEADS, math.tan(math.radians(s.numbers.theta))
+    t1, t2 = math.tan(math.radians(rule.theta_1)), math.tan(math.radians(rule.theta_2))
+    return rule.L * (t2 - t) / (t - t1) / rule.d
+
+
+def _ngf_h_stop(s):
+    """Kamrin & Henann (2015): the lowest mode sin(π z/2h) of A²d² g'' = (μs − tan θ) g with
+    g(0) = 0, g'(h) = 0 grows iff h > (π/2) A d/√(tan θ − μs) (written here, not the core's)."""
+    return 0.5 * math.pi * s.numbers.A / math.sqrt(math.tan(math.radians(s.numbers.theta))
+                                                   - _rheology(s).mu_s)
+
+
+def _incline(s, solver=core.inclined_plane, **kw):
+    return solver(s.numbers.theta, s.numbers.Lambda, _rheology(s), **kw)
+
+
 #: Each quantity a lesson may quote, computed with muI_core at the step's state.
 COMPUTE = {
     "Lambda": lambda s: s.numbers.Lambda,
@@ -88,6 +120,18 @@ COMPUTE = {
     "beta_max": lambda s: math.sqrt(2 * _rheology(s).mu_2),
     # Flow threshold of the gradient: beta^2 = -K H / P0 = 2 mu_s.
     "K_min": lambda s: 2 * _rheology(s).mu_s * s.si.P0 / s.si.H,
+    # the nonlocal model (NGF) and the incline
+    "creep_length": lambda s: _nonlocal_shear(s).creep_length,
+    "creep_decades": _creep_decades,
+    "nonlocal_shear_stress": lambda s: _nonlocal_shear(s).shear_stress,
+    "froude": lambda s: _incline(s).froude,
+    "nonlocal_froude": lambda s: _incline(s, core.nonlocal_inclined_plane, A=s.numbers.A,
+                                          form=s.form).froude,
+    "h_stop": _ngf_h_stop,
+    "h_stop_pouliquen": _pouliquen_h_stop,
+    # Pouliquen's flow rule Fr = beta h/h_stop (beta = 0.136 for glass beads)
+    "pouliquen_froude": lambda s: core.POULIQUEN_GLASS_BEADS.beta * s.numbers.Lambda
+    / _pouliquen_h_stop(s),
 }
 
 #: A number in running text: not part of a symbol (U0, I0, 2μs, √(2...), β²/2).

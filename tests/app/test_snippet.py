@@ -37,10 +37,16 @@ def _expected(state: ExplorerState) -> dict[str, str]:
     The scalars every configuration reports are named here by hand (not taken from the
     snippet module), so a snippet that dropped one, or printed another result's, fails.
     """
-    r = state.solve().result
-    names = {"plane_shear": ("Lambda_critical", "y_c", "shear_stress", "flowing_thickness"),
-             "poiseuille": ("u_max", "plug_half_width", "y_c"),
-             "inclined_plane": ("I_theta", "u_surface", "u_mean", "froude", "flux")}
+    if state.model == "nonlocal":
+        r = state.solve().nonlocal_result
+        names = {"plane_shear": ("shear_stress", "y_c", "creep_length"),
+                 "poiseuille": ("u_max", "y_c", "flow_threshold"),
+                 "inclined_plane": ("u_surface", "u_mean", "froude", "flux", "h_stop")}
+    else:
+        r = state.solve().result
+        names = {"plane_shear": ("Lambda_critical", "y_c", "shear_stress", "flowing_thickness"),
+                 "poiseuille": ("u_max", "plug_half_width", "y_c"),
+                 "inclined_plane": ("I_theta", "u_surface", "u_mean", "froude", "flux")}
     return {k: f"{getattr(r, k):.10g}" for k in names[state.configuration]}
 
 
@@ -56,6 +62,12 @@ CASES = [
     {"configuration": "inclined_plane", "units": "si", "h": "0.004"},
     {"mu_s": "0.45", "mu_2": "0.9", "I0": "0.5", "zeta": "0.4", "phi_max": "0.62",
      "Lambda": "0.7", "alpha": "0.9", "epsilon": "0.3"},
+    # the nonlocal model: its solver, A and form
+    {"model": "nonlocal", "Lambda": "40", "A": "0.3"},
+    {"model": "nonlocal", "form": "hk2013", "law": "linear"},
+    {"configuration": "poiseuille", "model": "nonlocal", "beta": "0.93"},
+    {"configuration": "inclined_plane", "model": "nonlocal", "theta": "27", "A": "1.2"},
+    {"configuration": "inclined_plane", "model": "nonlocal", "units": "si", "h": "0.002"},
 ]
 
 
@@ -76,7 +88,9 @@ def test_snippet_reproduces_the_profile_exactly():
         namespace: dict = {}
         with contextlib.redirect_stdout(io.StringIO()):
             exec(python_snippet(state), namespace)  # noqa: S102
-        page = state.solve().result
+        sol = state.solve()
+        page = sol.nonlocal_result if state.model == "nonlocal" else sol.result
+        assert type(namespace["r"]) is type(page)
         assert (namespace["r"].u == page.u).all() and (namespace["r"].y == page.y).all()
         assert namespace["rheology"] == state.rheology.rheology()
 
@@ -96,14 +110,17 @@ def test_snippet_runs_in_a_fresh_interpreter():
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(log_lambda=st.floats(-0.3, 3), log_alpha=st.floats(-3, 0), log_epsilon=st.floats(-4, 0),
-       beta=st.floats(0.6, 1.6), shear=st.booleans(), law=st.sampled_from(["full", "linear"]))
+       beta=st.floats(0.6, 1.6), shear=st.booleans(), law=st.sampled_from(["full", "linear"]),
+       model=st.sampled_from(["local", "nonlocal"]), log_A=st.floats(-2, 0.3),
+       form=st.sampled_from(["kh2015", "hk2013"]))
 def test_any_state_round_trips_through_the_snippet(log_lambda, log_alpha, log_epsilon, beta,
-                                                   shear, law):
+                                                   shear, law, model, log_A, form):
     state = ExplorerState()
     state.configuration = "plane_shear" if shear else "poiseuille"
     state.rheology.law = law
+    state.param.update(model=model, form=form)
     state.numbers.param.update(Lambda=10 ** log_lambda, alpha=10 ** log_alpha,
-                               epsilon=10 ** log_epsilon, beta=beta)
+                               epsilon=10 ** log_epsilon, beta=beta, A=10 ** log_A)
     out = _run(python_snippet(state))
     if state.solve().result is None:
         assert out.startswith("no result:")
