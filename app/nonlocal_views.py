@@ -256,6 +256,9 @@ class NonlocalFlowRuleView(FlowRuleView):
     rule Fr against h/h_stop: Pouliquen's Fr = β h/h_stop (each with its own h_stop).
     """
 
+    #: Nodes of each solve of the NGF Froude curve: Fr within 2e-4 (relative) of n = 401's
+    #: for 3 ≤ h/d ≤ 60 at 25°, invisible on the plot, at a quarter of the cost per slider move.
+    CURVE_NODES = 101
     note = FlowRuleView.note + (" Switch the model to nonlocal (NGF): its layers thinner "
                                 "than h_stop(θ) = (π/2) A d/√(tan θ − μs) stop.")
 
@@ -314,7 +317,8 @@ class NonlocalFlowRuleView(FlowRuleView):
         key = (theta, A, form, rheology)
         if key != self._ngf_key:
             self._ngf_key = key
-            fr = np.array([core.nonlocal_inclined_plane(theta, L, rheology, A, form, n=201).froude
+            fr = np.array([core.nonlocal_inclined_plane(theta, L, rheology, A, form,
+                                                        n=self.CURVE_NODES).froude
                            for L in self.ngf_Lambda])
             x = (self.ngf_Lambda / h_stop if 0.0 < h_stop < math.inf
                  else np.full(fr.shape, np.nan))

@@ -26,6 +26,7 @@ from scipy.optimize import brentq
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.nonlocal_app_bench import nonlocal_app_benchmarks  # noqa: E402
 from benchmarks.nonlocal_bench import nonlocal_rows  # noqa: E402
 from benchmarks.transient_bench import transient_benchmarks  # noqa: E402
 from muI_core import (  # noqa: E402
@@ -181,6 +182,7 @@ def main(argv=None) -> int:
         print(f"  lambda_critical {side}x{side}: {t * 1e3:8.1f} ms = "
               f"{t / side**2 * 1e9:6.0f} ns per point")
     transient_benchmarks(median_seconds, max(3, rep // 3))
+    nonlocal_app_benchmarks(rep)
     failed = [r[0] for r in rows if r[1] > r[3]]
     if failed:
         print("ABOVE CEILING:", ", ".join(failed))
