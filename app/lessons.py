@@ -60,7 +60,8 @@ LESSON_DIR = Path(__file__).resolve().parent / "lessons"
 
 #: Parameters whose sliders move on a logarithmic scale: transitions interpolate their log.
 LOG_SCALE = frozenset(q.name for entry in core.CONFIGURATIONS.values()
-                      for q in (*entry.numbers, *entry.si_quantities) if q.scale == "log")
+                      for q in (*entry.numbers, *entry.si_quantities, *entry.nonlocal_numbers)
+                      if q.scale == "log")
 
 #: Names a step may give to numbers its text quotes (``[steps.values]``); the tests
 #: recompute each with muI_core at the step's state.

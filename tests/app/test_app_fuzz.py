@@ -28,7 +28,7 @@ BOXES = {".lambda-input": "Lambda", ".alpha-input": "alpha", ".epsilon-input": "
          ".mu_s-input": "mu_s", ".mu_2-input": "mu_2", ".I0-input": "I0",
          ".phi_max-input": "phi_max", ".zeta-input": "zeta"}
 KNOWN_KEYS = [*BOXES.values(), "beta", "theta", "configuration", "units", "law", "U0", "P0",
-              "H", "d", "rho_s", "phi", "g", "K", "h"]
+              "H", "d", "rho_s", "phi", "g", "K", "h", "model", "A", "form"]
 CRAFTED = ["<img src=x onerror=alert(1)>", "<b id=pwn>x</b>", "`<b id=pwn>`", "`",
            "](javascript:alert(1))", "[x](javascript:alert(2))", "{{7*7}}", "${7*7}",
            "$$\\alert$$", "<script>alert(3)</script>", "\u202e\u0000", "💥ü", "&lt;b&gt;",

@@ -145,7 +145,7 @@ def test_browser_back_and_forward_bring_the_page_along(server, page):
 
 
 def map_canvas(p):
-    canvas = p.locator(".bk-Canvas").nth(4)  # profiles use 4 canvases, then the map
+    canvas = p.locator(".regime_map-view .bk-Canvas").first  # the map (left of the map pane)
     canvas.scroll_into_view_if_needed()
     return canvas
 
