@@ -34,7 +34,9 @@ import muI_core as core  # noqa: E402
 from app import markup, sessions  # noqa: E402
 from app.equations import EQUATIONS_MARKDOWN  # noqa: E402
 from app.lesson_panel import LessonPanel  # noqa: E402
+from app.page_layout import SIDEBAR_WIDTH, figure_grid, page_row  # noqa: E402
 from app.plots import ProfileFigures  # noqa: E402
+from app.presentation import Presentation  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
@@ -48,7 +50,6 @@ log = logging.getLogger("muI_explorer")
 
 pn.extension(notifications=False)
 
-SIDEBAR_WIDTH = 390
 _WINDOW_TRACK_CSS = """
 .noUi-base {{ background: linear-gradient(to right, #d9d9d9 0%, #d9d9d9 {a:.2f}%,
   #9fd8c4 {a:.2f}%, #9fd8c4 {b:.2f}%, #f2b8a0 {b:.2f}%, #f2b8a0 100%); }}
@@ -176,14 +177,14 @@ class Explorer(pn.viewable.Viewer):
                                    css_classes=["regime-status"], margin=(5, 10),
                                    styles={"font-size": "14px", "line-height": "1.45",
                                            "min-height": f"{4 * 1.45}em"})
-        self.profile_pane = pn.pane.Bokeh(self.profiles.layout, sizing_mode="stretch_width")
+        self.profile_pane = figure_grid(self.profiles.figures, ["profile-figures"])
         # One pane per extra view; only the current configuration's are visible (and drawn).
         self.view_panes = {
             name: pn.Column(pn.pane.Markdown(f"### {view.title}", margin=(0, 10)),
                             *([pn.pane.Markdown(view.note, margin=(0, 10),
                                                 styles={"font-size": "13px"})]
                               if view.note else []),
-                            pn.pane.Bokeh(view.layout, sizing_mode="stretch_width"),
+                            figure_grid(view.figures),
                             sizing_mode="stretch_width", css_classes=[f"{name}-view"],
                             visible=False)
             for name, view in self.views.items()}
@@ -194,14 +195,21 @@ class Explorer(pn.viewable.Viewer):
         self.history_slot = pn.Column(width=0, height=0, margin=0)  # app.url's component
         self.lessons = LessonPanel(self)  # its ?lesson=&step= are read by sync_with_url
         self.copy_python = CopyAsPython(self)
-        self.main = pn.Column(self.history_slot, self.lessons, self.url_alert, self.message,
-                              self.status, self.profile_pane, *self.view_panes.values(),
-                              self.copy_python, self.equations,
-                              sizing_mode="stretch_width", min_width=600)
-        self._layout = pn.Row(self.sidebar, self.main, sizing_mode="stretch_width")
+        self.presentation = Presentation(  # its ?present=1 is read by sync_with_url
+            self.sidebar, self._figures,
+            [self.status, self.lessons.text, self.lessons.answer, self.lessons.position])
+        self.main = pn.Column(self.history_slot, self.presentation, self.lessons,
+                              self.url_alert, self.message, self.status, self.profile_pane,
+                              *self.view_panes.values(), self.copy_python, self.equations,
+                              sizing_mode="stretch_width", css_classes=["main-column"])
+        self._layout = page_row(self.sidebar, self.main)
 
     def __panel__(self):
         return self._layout
+
+    def _figures(self) -> list:
+        """Every Bokeh figure of the page: the profiles and the extra views."""
+        return [*self.profiles.figures, *(f for v in self.views.values() for f in v.figures)]
 
     def page(self) -> pn.Tabs:
         """The explorer and, in a second tab built only when first opened, the paper figures."""
@@ -326,7 +334,8 @@ def sync_with_url(explorer: Explorer) -> list[str]:
 
     Every value is validated by :meth:`ExplorerState.apply_query`; rejected ones
     are reported (and stored in ``explorer.url_messages``) and the current values
-    kept. The lesson panel's ``?lesson=&step=`` are read first. The address bar
+    kept. The lesson panel's ``?lesson=&step=`` and presentation mode's ``?present=1``
+    are read first. The address bar
     then shows the validated state, each user gesture adds one history entry, and
     browser Back/Forward brings the page back to that entry.
     Returns the messages. Outside a server (no ``pn.state.location``) it does nothing.
@@ -339,7 +348,8 @@ def sync_with_url(explorer: Explorer) -> list[str]:
         explorer.url_messages = messages
 
     explorer.history_slot.objects = [bind_url(explorer.state, loc.search, show,
-                                              parts=[explorer.lessons])]
+                                              parts=[explorer.lessons,
+                                                     explorer.presentation])]
     return explorer.url_messages
 
 

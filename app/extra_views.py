@@ -6,8 +6,8 @@ updates them in a loop:
 
 * ``name`` (a key, and the CSS class ``<name>-view`` of its pane), ``title`` (its
   heading) and ``note`` (plain words under the heading, '' for none);
-* ``__init__(state)``: builds the figures once (``layout``), keeps the state for
-  clicks;
+* ``__init__(state)``: builds the figures once (``figures``, each standalone: the page
+  lays them out), keeps the state for clicks;
 * ``show(solution, rheology)``: updates the view for the current state. It is only
   called while the view is visible, and rewrites a data source only when its content
   changes (the regime map is recomputed for a new rheology, never when Λ moves).
@@ -23,7 +23,6 @@ import math
 
 import contourpy
 import numpy as np
-from bokeh.layouts import gridplot
 from bokeh.models import (
     BoxAnnotation,
     ColorBar,
@@ -171,9 +170,8 @@ class RegimeMap:
             fig.add_layout(legend, "below")
             legend.update(background_fill_color="#333333", background_fill_alpha=1.0,
                           label_text_color="white", label_text_font_size="9pt",
-                          border_line_alpha=0, ncols=2, location="center")
-        self.layout = gridplot([[self.fig_map, self.fig_err]], toolbar_location="right",
-                               merge_tools=True, sizing_mode="stretch_width")
+                          border_line_alpha=0, ncols=1, location="center")  # fits 390 px
+        self.figures = [self.fig_map, self.fig_err]
         # A second click within Bokeh's double-tap interval arrives as a doubletap.
         for fig in (self.fig_map, self.fig_err):
             fig.on_event("tap", self.on_tap)
@@ -325,8 +323,7 @@ class BetaView:
         self.window_label = Label(x=0.88, y=10, y_units="screen", text="flow window (full law)",
                                   text_font_size="9pt", text_color=COLORS["green"])
         self.fig_plug.add_layout(self.window_label)
-        self.layout = gridplot([[self.fig_umax, self.fig_plug]], toolbar_location="right",
-                               merge_tools=True, sizing_mode="stretch_width")
+        self.figures = [self.fig_umax, self.fig_plug]
 
     def refresh(self, Lambda: float, rheology: core.Rheology) -> None:
         """Recompute the β curves (no-op when Λ and the rheology are unchanged)."""
@@ -450,8 +447,7 @@ class FlowRuleView:
             fig.legend.background_fill_alpha = 0.75
             fig.legend.label_text_font_size = "9pt"
         self.fig_phase.legend.location = "top_right"
-        self.layout = gridplot([[self.fig_fr, self.fig_phase]], toolbar_location="right",
-                               merge_tools=True, sizing_mode="stretch_width")
+        self.figures = [self.fig_fr, self.fig_phase]
 
     def refresh(self, theta: float, rheology: core.Rheology) -> None:
         """Recompute both flow rules at slope ``theta`` (no-op when θ and the rheology stay)."""

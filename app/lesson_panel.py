@@ -27,6 +27,7 @@ from panel.reactive import ReactiveHTML
 
 from app import markup
 from app.lessons import Highlight, Lesson, LessonRunner, load_lessons
+from app.plots import U_STAR, Y_STAR
 
 __all__ = ["LessonPanel", "KeyboardNavigation", "ProfileHighlight"]
 
@@ -101,13 +102,15 @@ class ProfileHighlight:
         figures = list(getattr(profiles, "figures", []))
         self.bands, self.lines, self.vlines = [], [], {}
         for name, fig in zip(PANELS, figures, strict=False):
+            # Placed in y* (and u* on the velocity panel) whatever the axes' units.
             band = BoxAnnotation(fill_color=HIGHLIGHT_FILL, fill_alpha=0.35,
                                  line_color=HIGHLIGHT_LINE, line_dash="dashed", line_width=2,
-                                 visible=False, name="lesson_band")
+                                 visible=False, name="lesson_band", y_range_name=Y_STAR)
             line = Span(dimension="width", line_color=HIGHLIGHT_LINE, line_width=4,
-                        visible=False, name="lesson_line")
+                        visible=False, name="lesson_line", y_range_name=Y_STAR)
             vline = Span(dimension="height", line_color=HIGHLIGHT_LINE, line_width=4,
-                         visible=False, name=f"lesson_{name}_line")
+                         visible=False, name=f"lesson_{name}_line",
+                         **({"x_range_name": U_STAR} if name == "u" else {}))
             for mark in (band, line, vline):
                 fig.add_layout(mark)
             self.bands.append(band)

@@ -11,6 +11,15 @@ The regime marks are drawn from ``result.regions()`` (named boolean masks along 
 one style per mark name in :data:`MARK_STYLES`, looped over, whatever the
 configuration.
 
+Each figure stands alone (its own toolbar, a minimum width): the page wraps them in a
+flexible box, four in a row on a wide screen, one per row on a phone. In SI mode the
+shared axes are in SI (``y`` in mm, ``u`` in m/s or mm/s by magnitude, stresses in Pa in
+the friction panel's tooltip, all from the entry's ``to_si``): the ``"profile"`` source
+then holds those numbers. Marks placed in the dimensionless y* = y/H (regions, yield
+surfaces, lesson highlights) use the extra ranges :data:`Y_STAR` and :data:`U_STAR`, kept
+proportional to the axes, so they need no conversion: an overlay drawn in y* (and u* on
+the velocity panel) passes ``y_range_name=Y_STAR`` (``x_range_name=U_STAR``).
+
 Palette: Okabe & Ito (Bokeh's ``Colorblind``), safe for the common colour-vision
 deficiencies; images use Cividis.
 """
@@ -18,14 +27,14 @@ deficiencies; images use Cividis.
 from __future__ import annotations
 
 import numpy as np
-from bokeh.layouts import gridplot
 from bokeh.models import ColumnDataSource, HoverTool, Label, Range1d, Span
 from bokeh.palettes import Colorblind8
 from bokeh.plotting import figure
 
 import muI_core as core
 
-__all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "intervals"]
+__all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "intervals", "si_axes", "Y_STAR",
+           "U_STAR"]
 
 #: Okabe-Ito colours by role.
 COLORS = {
@@ -55,10 +64,54 @@ MARK_STYLES: dict[str, dict] = {
 }
 
 _PROFILE_COLUMNS = ("y", "u", "phi", "mu", "I", "u_linear", "phi_flagged")
+#: Stresses of the friction panel's tooltip in SI mode [Pa] (NaN where not shown).
+_STRESS_COLUMNS = ("tau", "pressure")
+#: Names of the extra ranges in the dimensionless y* (every panel) and u* (velocity panel).
+Y_STAR, U_STAR = "y_star", "u_star"
+#: Below this peak speed [m/s] the velocity axis is in mm/s.
+MM_PER_S_BELOW = 0.1
 
 
 def _empty_profile() -> dict[str, list]:
-    return {k: [] for k in _PROFILE_COLUMNS}
+    return {k: [] for k in _PROFILE_COLUMNS + _STRESS_COLUMNS}
+
+
+def _symbol(label: str) -> str:
+    """The dimensional symbol of a dimensionless axis label: 'y* = y/H' -> 'y', 'z/h' -> 'z'."""
+    return label.split("=")[-1].split("/")[0].strip()
+
+
+def si_axes(solution) -> dict:
+    """The SI axes of a solution in SI mode: what the profile panels plot.
+
+    Returns ``y`` [mm] and ``u`` [m/s, or mm/s when the peak speed is below
+    :data:`MM_PER_S_BELOW`] (arrays, from ``solution.si``, the entry's ``to_si``),
+    ``u_unit``, the factors ``y_scale`` and ``u_scale`` from y*, u* to them (``u_scale``
+    is 1 when nothing moves), and the stresses ``tau`` and ``pressure`` [Pa] that the
+    ``to_si`` output has (shear stress: ``tau``, or the uniform ``shear_stress``).
+
+    >>> import numpy as np
+    >>> from types import SimpleNamespace
+    >>> sol = SimpleNamespace(profile={"y": np.array([0.0, 1.0]), "u": np.array([0.0, 2.0])},
+    ...                       si={"y": np.array([0.0, 0.01]), "u": np.array([0.0, 0.05])})
+    >>> axes = si_axes(sol)
+    >>> axes["y"].tolist(), axes["u"].tolist(), axes["u_unit"], axes["u_scale"]
+    ([0.0, 10.0], [0.0, 50.0], 'mm/s', 25.0)
+    """
+    si, profile = solution.si, solution.profile
+    y = np.asarray(si["y"], dtype=float) * 1e3
+    u_si = np.asarray(si["u"], dtype=float)
+    peak = float(np.max(np.abs(u_si)))
+    factor, unit = (1e3, "mm/s") if peak < MM_PER_S_BELOW else (1.0, "m/s")
+    u = u_si * factor
+    u_star = float(np.max(np.abs(profile["u"])))
+    n = y.size
+    tau = si.get("tau", si.get("shear_stress"))
+    return {"y": y, "u": u, "u_unit": unit,
+            "y_scale": float(y[-1] / profile["y"][-1]),
+            "u_scale": float(np.max(np.abs(u)) / u_star) if u_star > 0 else 1.0,
+            "tau": np.full(n, np.nan) if tau is None else np.broadcast_to(tau, n) * 1.0,
+            "pressure": np.asarray(si.get("pressure", np.full(n, np.nan)), dtype=float)}
 
 
 def intervals(y: np.ndarray, mask: np.ndarray) -> tuple[list[float], list[float]]:
@@ -93,9 +146,16 @@ class ProfileFigures:
     def __init__(self, height: int = 340) -> None:
         self.source = ColumnDataSource(data=_empty_profile(), name="profile")
         self.y_range = Range1d(0.0, 1.0, bounds=(0.0, 1.0), name="profile_y_range")
+        # y* and u* whatever the axes' units (see the module docstring).
+        self.y_star = Range1d(0.0, 1.0, bounds=(0.0, 1.0), name="profile_y_star")
+        self.u_star = Range1d(0.0, 1.0, name="profile_u_star")
+        self.y_scale, self.u_scale = 1.0, 1.0
         common = dict(y_range=self.y_range, height=height, tools=TOOLS,
-                      sizing_mode="stretch_width", min_width=200, y_axis_label="y* = y/H")
-        self.fig_u = figure(title="Velocity", x_axis_label="u* = u/U0", **common)
+                      sizing_mode="stretch_width", min_width=240, y_axis_label="y* = y/H",
+                      extra_y_ranges={Y_STAR: self.y_star})
+        self.fig_u = figure(title="Velocity", x_axis_label="u* = u/U0",
+                            x_range=Range1d(0.0, 1.0, name="u_range"),
+                            extra_x_ranges={U_STAR: self.u_star}, **common)
         self.fig_phi = figure(title="Packing fraction", x_axis_label="Φ", **common)
         self.fig_mu = figure(title="Friction (stress ratio)", x_axis_label="μ = |τ|/P", **common)
         self.fig_I = figure(title="Inertial number", x_axis_label="I", **common)
@@ -114,15 +174,15 @@ class ProfileFigures:
         mu_line = self.fig_mu.line("mu", "y", color=COLORS["main"], **line)
         I_line = self.fig_I.line("I", "y", color=COLORS["main"], **line)
         self.lines = {"u": self.u_line, "phi": phi_line, "mu": mu_line, "I": I_line}
-        for (col, renderer), sym in zip(self.lines.items(), ("u", "Φ", "μ", "I"), strict=True):
+        self.hovers = {}
+        for col, renderer in self.lines.items():
             fig = {"u": self.fig_u, "phi": self.fig_phi, "mu": self.fig_mu, "I": self.fig_I}[col]
-            fig.add_tools(HoverTool(tooltips=[("y", "@y{0.0000}"), (sym, f"@{col}{{0.0000}}")],
-                                    mode="hline", renderers=[renderer]))
-        self.fig_u.add_tools(HoverTool(tooltips=[("y", "@y{0.0000}"),
-                                                 ("u linearised", "@u_linear{0.0000}")],
-                                       mode="hline", renderers=[self.u_linear_line]))
-        # The automatic x ranges follow the profiles only (not the full-width strips).
-        self.fig_u.x_range.renderers = [self.u_line, self.u_linear_line]
+            self.hovers[col] = HoverTool(mode="hline", renderers=[renderer])
+            fig.add_tools(self.hovers[col])
+        self.hovers["u_linear"] = HoverTool(mode="hline", renderers=[self.u_linear_line])
+        self.fig_u.add_tools(self.hovers["u_linear"])
+        self._set_tooltips(None)
+        # The automatic x range follows the profile only (not the full-width strips).
         self.fig_I.x_range.renderers = [I_line]
         # Regime marks: one source per mark name, drawn as full-width strips on every panel.
         self.regions = {name: ColumnDataSource(data={"y0": [], "y1": []}, name=f"region_{name}")
@@ -134,14 +194,16 @@ class ProfileFigures:
                 legend = ({"legend_label": style["legend"]}
                           if style["legend"] and fig is self.fig_u else {})
                 fig.hstrip(y0="y0", y1="y1", source=self.regions[name], line_alpha=0.0,
-                           level="underlay", **style["fill"], **legend)
+                           level="underlay", y_range_name=Y_STAR, **style["fill"], **legend)
             fig.hspan(y="y", source=self.edges, line_color=COLORS["ref"], line_dash="dotdash",
-                      line_width=1.5)
+                      line_width=1.5, y_range_name=Y_STAR)
         self.region_label = Label(x=10, x_units="screen", y=0.0, text="", text_font_size="11pt",
                                   text_color="#333333", background_fill_color="white",
-                                  background_fill_alpha=0.7, name="region_label")
+                                  background_fill_alpha=0.7, name="region_label",
+                                  y_range_name=Y_STAR)
         self.yc_label = Label(x=10, x_units="screen", y=0.0, y_offset=4, text="",
-                              text_font_size="10pt", text_color=COLORS["ref"], name="yc_label")
+                              text_font_size="10pt", text_color=COLORS["ref"], name="yc_label",
+                              y_range_name=Y_STAR)
         self.fig_u.add_layout(self.region_label)
         self.fig_u.add_layout(self.yc_label)
         self.mu_s_span = Span(location=0.0, dimension="height", line_color=COLORS["green"],
@@ -174,8 +236,8 @@ class ProfileFigures:
         # x ranges that always include the reference lines (μs, μ2, Φmax and its 2 % band).
         self.fig_phi.x_range = Range1d(0.58, 0.605, name="phi_range")
         self.fig_mu.x_range = Range1d(0.0, 1.0, name="mu_range")
-        self.layout = gridplot([self.figures], toolbar_location="right", merge_tools=True,
-                               sizing_mode="stretch_width")
+        for fig in self.figures:
+            fig.toolbar.autohide = True  # narrow panels: the toolbar shows on hover only
 
     def update(self, solution, entry: core.Configuration, view, rheology) -> None:
         """Show ``solution`` (an :class:`app.solution.Solution`) of configuration ``entry``.
@@ -185,11 +247,26 @@ class ProfileFigures:
         """
         if solution.profile is None:
             return
-        self.source.data = {k: np.asarray(solution.profile[k], dtype=float)
-                            for k in _PROFILE_COLUMNS}
+        data = {k: np.asarray(solution.profile[k], dtype=float) for k in _PROFILE_COLUMNS}
+        n = data["y"].size
+        y_label, u_label = entry.y_label, entry.u_label
+        if solution.si is None:
+            axes = None
+            data.update({k: np.full(n, np.nan) for k in _STRESS_COLUMNS})
+            self.y_scale, self.u_scale = 1.0, 1.0
+        else:
+            axes = si_axes(solution)
+            self.y_scale, self.u_scale = axes["y_scale"], axes["u_scale"]
+            data.update(y=axes["y"], u=axes["u"], u_linear=data["u_linear"] * self.u_scale,
+                        tau=axes["tau"], pressure=axes["pressure"])
+            y_label = f"{_symbol(entry.y_label)} [mm]"
+            u_label = f"{_symbol(entry.u_label)} [{axes['u_unit']}]"
+        self.source.data = data
+        self._set_ranges(data)
+        self._set_tooltips(axes, _symbol(entry.y_label))
         for fig in self.figures:
-            fig.yaxis.axis_label = entry.y_label
-        self.fig_u.xaxis.axis_label = entry.u_label
+            fig.yaxis.axis_label = y_label
+        self.fig_u.xaxis.axis_label = u_label
         has_reference = bool(view.reference_label)
         self.u_linear_line.visible = has_reference
         self.u_linear_item.visible = has_reference
@@ -200,6 +277,40 @@ class ProfileFigures:
         self._show_regions(solution, view)
         if rheology is not None:
             self._show_references(solution, rheology)
+
+    def _set_ranges(self, data: dict) -> None:
+        """The shared y range over the layer and the u range over both velocity profiles.
+
+        Each with its y* / u* twin in proportion, and as the Reset tool's target.
+        """
+        y_end = float(data["y"][-1]) or 1.0
+        self.y_range.update(start=0.0, end=y_end, bounds=(0.0, y_end), reset_start=0.0,
+                            reset_end=y_end)
+        u = np.concatenate([data["u"], data["u_linear"][np.isfinite(data["u_linear"])]])
+        lo, hi = min(float(np.min(u)), 0.0), float(np.max(u))
+        pad = 0.04 * (hi - lo) if hi > lo else 1.0
+        lo, hi = lo - (pad if lo < 0 else 0.0), hi + pad
+        self.fig_u.x_range.update(start=lo, end=hi, reset_start=lo, reset_end=hi)
+        self.u_star.update(start=lo / self.u_scale, end=hi / self.u_scale)
+
+    def _set_tooltips(self, axes: dict | None, y_symbol: str = "y") -> None:
+        """Hover tooltips in the axes' units: y*, u* or y [mm], u [m/s | mm/s], stresses [Pa]."""
+        if axes is None:
+            y, fmt, form = ("y", "@y{0.0000}"), "{0.0000}", {}
+            u_name = "u"
+        else:
+            y, fmt = (f"{y_symbol} [mm]", "@y{%.4g}"), "{%.4g}"
+            form = {f"@{c}": "printf" for c in ("y", "u", "u_linear") + _STRESS_COLUMNS}
+            u_name = f"u [{axes['u_unit']}]"
+        names = {"u": u_name, "phi": "Φ", "mu": "μ", "I": "I", "u_linear": "u linearised"}
+        for col, hover in self.hovers.items():
+            fmt_col = fmt if col in ("u", "u_linear") else "{0.0000}"
+            tips = [y, (names[col], f"@{col}{fmt_col}")]
+            if col == "mu" and axes is not None:
+                tips += [(f"{label} [Pa]", f"@{c}{{%.4g}}") for c, label in
+                         (("tau", "|τ|"), ("pressure", "P"))
+                         if np.isfinite(axes[c]).any()]
+            hover.update(tooltips=tips, formatters=form)
 
     def _show_regions(self, solution, view) -> None:
         y = np.asarray(solution.profile["y"])
@@ -223,7 +334,10 @@ class ProfileFigures:
         if label is None:
             label = (0.9, view.region_labels.get(solution.regime, ""))
         self.region_label.update(y=label[0], text=label[1])
-        if edges:
+        if edges and solution.si is not None:
+            self.yc_label.update(y=edges[0], text=f"yield surface at "
+                                 f"{edges[0] * self.y_scale:.3g} mm")
+        elif edges:
             self.yc_label.update(y=edges[0], text=f"yield surface y = {edges[0]:.3f}")
         else:
             self.yc_label.text = ""

@@ -25,7 +25,9 @@ def explorer():
 
 def test_explorer_is_a_viewer_with_a_layout(explorer):
     assert isinstance(explorer, pn.viewable.Viewer)
-    assert isinstance(explorer.__panel__(), pn.layout.ListPanel)
+    layout = explorer.__panel__()  # wraps to a stack on a narrow screen (app.page_layout)
+    assert isinstance(layout, pn.FlexBox) and layout.flex_wrap == "wrap"
+    assert layout.objects == [explorer.sidebar, explorer.main]
 
 
 def test_every_control_exists(explorer):
@@ -71,7 +73,7 @@ def test_slider_moves_update_sources_in_place_never_rebuild(explorer):
     assert explorer.profiles.source is source
     assert explorer.profiles.figures == figures
     assert [list(f.renderers) for f in figures] == renderers
-    assert explorer.profile_pane.object is explorer.profiles.layout
+    assert [p.object for p in explorer.profile_pane] == explorer.profiles.figures
     assert not np.array_equal(source.data["u"], u_before)
 
 
