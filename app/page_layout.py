@@ -2,8 +2,9 @@
 
 * The page is a wrapping flex box: the sidebar of controls (:data:`SIDEBAR_WIDTH` px) beside
   the main column on a wide screen; below :data:`STACK_BELOW` px of viewport the sidebar
-  takes the full width and stacks above the plots (CSS media queries in the components'
-  ``stylesheets``, which Panel puts inside each component's shadow root).
+  takes the full width and stacks above the plots as a drawer :data:`DRAWER_HEIGHT` high
+  that scrolls inside itself (CSS media queries in the components' ``stylesheets``, which
+  Panel puts inside each component's shadow root).
 * Figures sit in a CSS grid (:func:`figure_grid`): as many columns of at least
   :data:`FIGURE_MIN_WIDTH` px as fit (the four profiles: four in a row on a wide screen, two
   on a tablet, one on a phone), each figure stretched to its cell.
@@ -21,14 +22,18 @@ __all__ = ["SIDEBAR_WIDTH", "STACK_BELOW", "FIGURE_MIN_WIDTH", "figure_grid", "p
 SIDEBAR_WIDTH = 390
 #: Viewport width [px] below which the sidebar stacks above the plots.
 STACK_BELOW = 1000
+#: Height of the controls' drawer on a narrow screen (a CSS length).
+DRAWER_HEIGHT = "40vh"
 #: Narrowest cell of a figure grid [px] (a 390 px phone keeps one column with margins).
 FIGURE_MIN_WIDTH = 300
 
-#: The sidebar: fixed width beside the plots, full width above them on a narrow screen.
+#: The sidebar: fixed width beside the plots; on a narrow screen a full-width drawer above
+#: them, scrolling inside itself, so that the lesson and the plots are on the first screen.
 sidebar_css = f"""
 :host {{ flex: 0 0 {SIDEBAR_WIDTH}px; max-width: 100%; }}
 @media (max-width: {STACK_BELOW - 1}px) {{
-  :host {{ flex: 1 1 100%; width: calc(100% - 10px) !important; }}
+  :host {{ flex: 1 1 100%; width: calc(100% - 10px) !important; max-height: {DRAWER_HEIGHT};
+          overflow-y: auto; box-shadow: inset 0 -8px 8px -8px #888; }}
 }}
 """
 

@@ -92,7 +92,10 @@ def test_inclined_plane_url_round_trip_and_csv(server, page):
     rows = list(csv.DictReader(io.StringIO("\n".join(
         line for line in body.splitlines() if not line.startswith("#")))))
     assert len(rows) == len(plotted["y"])
-    assert [float(r["u*"]) for r in rows] == pytest.approx(plotted["u"], rel=1e-12, abs=1e-15)
+    # SI mode plots the SI profiles (y in mm; u in m/s here, the surface moving at ~0.3 m/s).
+    assert [float(r["u [m/s]"]) for r in rows] == pytest.approx(plotted["u"], rel=1e-12,
+                                                                abs=1e-15)
+    assert [1e3 * float(r["y [m]"]) for r in rows] == pytest.approx(plotted["y"], rel=1e-12)
     assert {"ill_posed", "static", "u [m/s]"} <= set(rows[0])
     # Back to the page this URL described.
     set_input(p, ".theta-input", 29)
