@@ -29,7 +29,7 @@ from app import markup
 from app.lessons import Highlight, Lesson, LessonRunner, load_lessons
 from app.plots import U_STAR, Y_STAR
 
-__all__ = ["LessonPanel", "KeyboardNavigation", "ProfileHighlight"]
+__all__ = ["LessonPanel", "KeyboardNavigation", "ProfileHighlight", "ScrollIntoView"]
 
 log = logging.getLogger("muI_explorer")
 
@@ -93,6 +93,45 @@ class KeyboardNavigation(ReactiveHTML):
         if self.action in ("next", "prev", "first", "last"):
             for callback in self._callbacks:
                 callback(self.action)
+
+
+class ScrollIntoView(ReactiveHTML):
+    """Scrolls the page to the component of CSS class ``target`` each time ``requests`` moves.
+
+    Only on a screen at least ``min_width`` px wide (a projector, a desktop), where the lesson
+    text stays in sight above; a phone's page is one column the reader scrolls anyway.
+    """
+
+    target = param.String(default="", doc="CSS class of the component to bring into sight.")
+    requests = param.Integer(default=0, doc="Counts the scroll requests (one event each).")
+    min_width = param.Integer(default=1000, doc="Narrowest viewport that scrolls [px].")
+
+    _template = '<div id="scroll" style="display: none"></div>'
+
+    _scripts = {
+        "requests": """
+          if (window.innerWidth < data.min_width || !data.target) return;
+          const find = (root) => {
+            for (const el of root.querySelectorAll("*")) {
+              if (el.classList && el.classList.contains(data.target)) return el;
+              if (el.shadowRoot) { const found = find(el.shadowRoot); if (found) return found; }
+            }
+            return null;
+          };
+          const el = find(document);
+          if (el) el.scrollIntoView({behavior: "smooth", block: "nearest"});
+        """,
+    }
+
+    def __init__(self, **params) -> None:
+        params.setdefault("height", 0)
+        params.setdefault("width", 0)
+        params.setdefault("margin", 0)
+        super().__init__(**params)
+
+    def show(self, css_class: str) -> None:
+        """Bring the component of class ``css_class`` into sight."""
+        self.param.update(target=css_class, requests=self.requests + 1)
 
 
 class ProfileHighlight:
@@ -190,8 +229,10 @@ class LessonPanel(pn.viewable.Viewer):
                                    disable_math=True, styles={"font-size": "15px"})
         self.keys = KeyboardNavigation()
         self.keys.on_action(self.go)
+        self.scroller = ScrollIntoView()
         self.controls = pn.FlexBox(self.picker, self.prev_button, self.position,
                                    self.next_button, self.answer_button, self.keys,
+                                   self.scroller,
                                    align_items="center", sizing_mode="stretch_width")
         self.card = pn.Card(self.controls, self.text, self.answer, title="Lessons",
                             collapsed=True, sizing_mode="stretch_width",
@@ -271,8 +312,11 @@ class LessonPanel(pn.viewable.Viewer):
             self.highlight.show(self.runner.highlight())
 
     def _finish(self) -> None:
-        self.highlight.show(self.runner.highlight() if self.runner else None)
+        highlight = self.runner.highlight() if self.runner else None
+        self.highlight.show(highlight)
         self._render_text()
+        if highlight is not None and highlight.view:
+            self.scroller.show(f"{highlight.view}-view")  # the view pane's class (explorer)
 
     def _show_answer(self) -> None:
         self.answer.visible = True

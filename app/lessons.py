@@ -95,6 +95,9 @@ class Highlight:
         The profile panel of an ``x_line``.
     text : str
         Where to look, in words.
+    view : str
+        The extra view it is in (a name of :mod:`app.extra_views`, '' for the profiles):
+        its pane is scrolled into sight on a wide screen (the views sit below the fold).
     """
 
     kind: str
@@ -102,6 +105,7 @@ class Highlight:
     bottom: float = 0.0
     top: float = 0.0
     panel: str = "u"
+    view: str = ""
 
 
 def _static_bed(sol: Solution) -> Highlight | None:
@@ -154,8 +158,9 @@ def _mu_s(sol: Solution) -> Highlight | None:
 def _error_map(sol: Solution) -> Highlight | None:
     if sol.configuration != "plane_shear":
         return None
-    return Highlight(kind="none", text="the right-hand map: relative error of "
-                                       "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
+    return Highlight(kind="none", view="regime_map",
+                     text="the right-hand map: relative error of "
+                          "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
 
 
 #: Named regions and lines a step can highlight: name -> resolver (None: absent here).

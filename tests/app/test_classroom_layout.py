@@ -143,3 +143,15 @@ def test_plane_shear_top_plate_moves_at_U0_in_si(explorer):
     u = explorer.profiles.source.data["u"]
     assert u[-1] == pytest.approx(50.0, rel=1e-9)  # the no-slip top plate: u = U0 = 50 mm/s
     assert explorer.profiles.fig_u.xaxis[0].axis_label == "u [mm/s]"
+
+
+def test_highlights_name_the_extra_view_they_point_at(explorer):
+    from app.lessons import REGIONS
+    from app.views import VIEWS
+
+    names = {cls.name for v in VIEWS.values() for cls in v.extra_views}
+    sol = explorer.state.solve()  # plane shear, localised: every plane-shear highlight resolves
+    views = {key: h.view for key, resolve in REGIONS.items() if (h := resolve(sol)) is not None}
+    assert views["error_map"] == "regime_map" and views["static_bed"] == ""
+    assert set(views.values()) - {""} <= names
+    assert explorer.view_panes["regime_map"].css_classes == ["regime_map-view"]

@@ -15,6 +15,10 @@ import pytest
 from browser_helpers import STATUS, wait_status, wait_text
 
 import muI_core as core
+from app.lessons import load_lessons
+
+#: The lesson whose steps point at the regime map's error (highlight "error_map").
+LESSON_TITLE = load_lessons()["fit_fails"].title
 
 pytestmark = pytest.mark.browser
 
@@ -142,3 +146,21 @@ def test_si_axes_in_the_browser(server, page):
         .filter(m => m.type === "HoverTool").map(m => JSON.stringify(m.tooltips))""")
     assert any("u [m/s]" in t and "y [mm]" in t for t in tips)
     assert any("|τ| [Pa]" in t for t in tips)
+
+
+def test_a_step_pointing_at_a_map_scrolls_it_into_sight_on_a_projector(server, page):
+    p = page.page
+    p.set_viewport_size({"width": 1920, "height": 1080})
+    page.open(server.url + "?lesson=shear_band&step=5&present=1")
+    wait_text(p, ".lesson-position", "Step 5 of")
+    wait_text(p, ".lesson-text", "Look at")
+    assert p.evaluate("() => window.scrollY") == 0
+    box = p.locator(".regime_map-view").first.bounding_box()
+    assert box["y"] + box["height"] > 1080  # below the fold: the test can fail
+    p.locator(".lesson-picker select").select_option(label=LESSON_TITLE)
+    wait_text(p, ".lesson-text", "Look at")
+    p.wait_for_function("() => window.scrollY > 0", timeout=10_000)
+    p.wait_for_timeout(800)  # the smooth scroll has ended
+    box = p.locator(".regime_map-view").first.bounding_box()
+    assert box["y"] + box["height"] <= 1080 + 1
+    p.set_viewport_size({"width": 1600, "height": 1300})
