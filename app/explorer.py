@@ -197,7 +197,8 @@ class Explorer(pn.viewable.Viewer):
         self.copy_python = CopyAsPython(self)
         self.presentation = Presentation(  # its ?present=1 is read by sync_with_url
             self.sidebar, self._figures,
-            [self.status, self.lessons.text, self.lessons.answer, self.lessons.position])
+            [self.status, self.lessons.text, self.lessons.answer, self.lessons.position,
+             *(pane.objects[0] for pane in self.view_panes.values())])  # the views' titles
         self.main = pn.Column(self.history_slot, self.presentation, self.lessons,
                               self.url_alert, self.message, self.status, self.profile_pane,
                               *self.view_panes.values(), self.copy_python, self.equations,

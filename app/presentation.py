@@ -3,7 +3,8 @@
 The sidebar of controls is hidden (a "Controls" toggle brings it back over the page),
 every text of every Bokeh figure of the page is set to at least :data:`MIN_PLOT_TEXT_PX`
 (titles, axis labels, tick labels, legends, labels, colour bars: every ``*text_font_size``
-property of every model of the figures), line widths grow by :data:`LINE_WIDTH_FACTOR`, and
+property of every model of the figures), line widths grow by :data:`LINE_WIDTH_FACTOR` and
+figure heights by :data:`HEIGHT_FACTOR`, and
 the status and lesson texts are set in :data:`PRESENT_TEXT_PX`. Leaving the mode restores
 each value that was changed.
 
@@ -32,6 +33,9 @@ PRESENT_TEXT_PX = 24
 #: Plot text grows by this factor (and at least to :data:`MIN_PLOT_TEXT_PX`).
 TEXT_FACTOR = 1.5
 LINE_WIDTH_FACTOR = 1.6
+#: Figures grow taller by this factor: the larger titles, ticks and legends take room that
+#: would otherwise come out of the plotting area.
+HEIGHT_FACTOR = 1.25
 
 _PX_PER = {"px": 1.0, "pt": 4.0 / 3.0, "em": 16.0, "rem": 16.0}
 
@@ -99,6 +103,8 @@ class Presentation(pn.viewable.Viewer):
                 self._restyle(on)
 
     def _restyle(self, on: bool) -> None:
+        for plot in self._plots():
+            self._set(plot, "height", on, int, lambda v: round(v * HEIGHT_FACTOR))
         for model in self._models():
             for name in model.properties():
                 if name.endswith("text_font_size"):
@@ -135,13 +141,17 @@ class Presentation(pn.viewable.Viewer):
         elif key in self._saved:
             setattr(model, name, self._saved.pop(key)[1])
 
+    def _plots(self) -> list:
+        """The page's figures (a figure given inside a layout is found in it)."""
+        return list({id(p): p for root in self._figures()
+                     for p in root.select({"type": Plot})}.values())
+
     def _models(self) -> list:
         """Every model inside the page's figures (axes, titles, legends, glyphs, labels)."""
         seen: dict[int, object] = {}
-        for root in self._figures():
-            for plot in root.select({"type": Plot}):
-                for model in plot.references():
-                    seen.setdefault(id(model), model)
+        for plot in self._plots():
+            for model in plot.references():
+                seen.setdefault(id(model), model)
         return list(seen.values())
 
     # --------------------------------------------------------------------- URL

@@ -53,6 +53,7 @@ def walk(page, url: str, out: Path, width: int, height: int, extra: str = ""
                                    "kv => window.location.search.includes(kv))", arg=target,
                                    timeout=30_000)
             wait_text(page, ".lesson-text", "Look at", timeout=30_000)
+            page.wait_for_timeout(800)  # a smooth scroll to the step's view has ended
             # A phone scrolls: the whole page; a projector shows what is on the screen.
             page.screenshot(path=str(out / f"{name}-{k}-{width}x{height}.png"),
                             full_page=width < 1000)

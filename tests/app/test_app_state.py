@@ -31,7 +31,7 @@ def test_doctests_of_the_state_module():
     assert result.failed == 0 and result.attempted > 0
 
 
-@pytest.mark.parametrize("name", ["status", "views", "solution", "plots"])
+@pytest.mark.parametrize("name", ["status", "views", "solution", "plots", "presentation"])
 def test_doctests_of_the_app_modules(name):
     import importlib
 

@@ -51,6 +51,7 @@ def _font_sizes(explorer) -> dict:
 def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     before = _font_sizes(explorer)
     widths = {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()}
+    heights = [f.height for f in explorer._figures()]
     assert min(font_px(v) for v in before.values()) < MIN_PLOT_TEXT_PX  # else nothing to test
     explorer.presentation.present = True
     during = _font_sizes(explorer)
@@ -61,12 +62,14 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert explorer.presentation.button.label == "Exit presentation"
     assert all(font_px(p.styles["font-size"]) >= 20 for p in explorer.presentation.texts)
     assert all(r.glyph.line_width > widths[r.id] for r in explorer.profiles.lines.values())
+    assert all(f.height > h for f, h in zip(explorer._figures(), heights, strict=True))
     # The controls stay reachable.
     explorer.presentation.controls_toggle.value = True
     assert explorer.sidebar.visible is True
     explorer.presentation.present = False
     assert _font_sizes(explorer) == before
     assert {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()} == widths
+    assert [f.height for f in explorer._figures()] == heights
     assert explorer.sidebar.visible is True
     assert explorer.status.styles["font-size"] == "14px"
 
