@@ -99,6 +99,8 @@ class Presentation(pn.viewable.Viewer):
         self.controls_toggle.visible = on
         self.sidebar.visible = not on or self.show_controls
         if any(e.name == "present" for e in events):
+            if not on:
+                self.controls_toggle.value = False  # the next presentation starts without
             with pn.io.hold():
                 self._restyle(on)
 

@@ -70,7 +70,7 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert _font_sizes(explorer) == before
     assert {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()} == widths
     assert [f.height for f in explorer._figures()] == heights
-    assert explorer.sidebar.visible is True
+    assert explorer.sidebar.visible is True and explorer.presentation.show_controls is False
     assert explorer.status.styles["font-size"] == "14px"
 
 
