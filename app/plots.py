@@ -334,11 +334,13 @@ class ProfileFigures:
         if label is None:
             label = (0.9, view.region_labels.get(solution.regime, ""))
         self.region_label.update(y=label[0], text=label[1])
-        if edges and solution.si is not None:
-            self.yc_label.update(y=edges[0], text=f"yield surface at "
-                                 f"{edges[0] * self.y_scale:.3g} mm")
-        elif edges:
-            self.yc_label.update(y=edges[0], text=f"yield surface y = {edges[0]:.3f}")
+        if edges:
+            # Above the line, or below it near the top edge of the panel (not cut off there).
+            below = edges[0] > 0.85
+            text = (f"yield surface at {edges[0] * self.y_scale:.3g} mm"
+                    if solution.si is not None else f"yield surface y = {edges[0]:.3f}")
+            self.yc_label.update(y=edges[0], text=text, y_offset=-4 if below else 4,
+                                 text_baseline="top" if below else "bottom")
         else:
             self.yc_label.text = ""
 
