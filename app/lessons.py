@@ -99,6 +99,9 @@ class Highlight:
         The profile panel of an ``x_line``.
     text : str
         Where to look, in words.
+    view : str
+        The extra view it is in (a name of :mod:`app.extra_views`, '' for the profiles):
+        its pane is scrolled into sight on a wide screen (the views sit below the fold).
     """
 
     kind: str
@@ -106,6 +109,7 @@ class Highlight:
     bottom: float = 0.0
     top: float = 0.0
     panel: str = "u"
+    view: str = ""
 
 
 def _static_bed(sol: Solution) -> Highlight | None:
@@ -158,8 +162,9 @@ def _mu_s(sol: Solution) -> Highlight | None:
 def _error_map(sol: Solution) -> Highlight | None:
     if sol.configuration != "plane_shear":
         return None
-    return Highlight(kind="none", text="the right-hand map: relative error of "
-                                       "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
+    return Highlight(kind="none", view="regime_map",
+                     text="the right-hand map: relative error of "
+                          "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
 
 
 def _creep(sol: Solution) -> Highlight | None:

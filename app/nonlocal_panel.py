@@ -16,6 +16,7 @@ import panel as pn
 
 import muI_core as core
 from app.nonlocal_views import NonlocalProfiles
+from app.page_layout import figure_grid
 from app.widgets import ParameterSlider
 
 __all__ = ["NonlocalPanel"]
@@ -56,8 +57,13 @@ class NonlocalPanel:
         self.pane = pn.Column(
             pn.pane.Markdown(f"### {self.overlay.title}", margin=(0, 10)),
             pn.pane.Markdown(self.overlay.note, margin=(0, 10), styles={"font-size": "13px"}),
-            pn.pane.Bokeh(self.overlay.layout, sizing_mode="stretch_width"),
+            figure_grid(self.overlay.figures),
             sizing_mode="stretch_width", css_classes=["nonlocal-view"], visible=False)
+
+    @property
+    def figures(self) -> list:
+        """The Bokeh figures of the log view (for the page's presentation mode)."""
+        return self.overlay.figures
 
     def show(self, solution, entry: core.Configuration) -> None:
         """Show the controls of the current model and draw ``solution``'s nonlocal side."""

@@ -26,13 +26,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from bokeh.layouts import gridplot
 from bokeh.models import ColumnDataSource, HoverTool, Label, Range1d, Span
 from bokeh.plotting import figure
 
 import muI_core as core
 from app.extra_views import BetaView, FlowRuleView
-from app.plots import COLORS, MARK_STYLES, TOOLS
+from app.plots import COLORS, MARK_STYLES, TOOLS, U_STAR, Y_STAR
 
 __all__ = ["LOG_FLOOR", "NONLOCAL_COLOR", "NonlocalProfiles", "NonlocalBetaView",
            "NonlocalFlowRuleView", "clipped"]
@@ -43,8 +42,10 @@ LOG_FLOOR = 1e-12
 #: The colour of every nonlocal line (Okabe-Ito reddish purple).
 NONLOCAL_COLOR = COLORS["purple"]
 
-_LOCAL_STYLE = {"local": dict(line_width=2.5, line_dash="solid"),
-                "nonlocal": dict(line_width=1.5, line_dash="dashed")}
+#: The local lines in each model: the reference under the nonlocal lines is dashed and paler
+#: (widths are left alone: presentation mode scales them).
+_LOCAL_STYLE = {"local": dict(line_dash="solid", line_alpha=1.0),
+                "nonlocal": dict(line_dash="dashed", line_alpha=0.75)}
 
 
 def clipped(values) -> np.ndarray:
@@ -64,8 +65,10 @@ class NonlocalProfiles:
     """The nonlocal lines over :class:`app.plots.ProfileFigures` and the log-scale view.
 
     ``show(solution)`` draws the nonlocal profile (or hides it in the local model) and
-    restyles the local lines as the dashed reference. ``layout`` is the log view (u* and
-    |γ̇*| against y*, sharing the profiles' y axis and their marks).
+    restyles the local lines as the dashed reference; the lines are drawn in y* and u* (the
+    profiles' extra ranges :data:`app.plots.Y_STAR`, :data:`app.plots.U_STAR`), so they sit
+    right on the SI axes too. ``figures`` are the log view (u* and |γ̇*| against y*, zoomed
+    with the profiles' y* range, with their marks).
     """
 
     title = "Creep on a log scale (nonlocal model)"
@@ -79,16 +82,17 @@ class NonlocalProfiles:
         self._mode = "local"
         self.source = ColumnDataSource(data={k: [] for k in ("y", "u", "phi", "mu", "I")},
                                        name="profile_nonlocal")
-        kw = dict(source=self.source, color=NONLOCAL_COLOR, line_width=2.5, visible=False)
+        kw = dict(source=self.source, color=NONLOCAL_COLOR, line_width=2.5, visible=False,
+                  y_range_name=Y_STAR)
         figs = {"u": profiles.fig_u, "phi": profiles.fig_phi, "mu": profiles.fig_mu,
                 "I": profiles.fig_I}
-        self.lines = {col: fig.line(col, "y", **kw, **({"legend_label": "nonlocal (NGF)"}
+        self.lines = {col: fig.line(col, "y", **kw, **({"legend_label": "nonlocal (NGF)",
+                                                        "x_range_name": U_STAR}
                                                        if col == "u" else {}))
                       for col, fig in figs.items()}
         profiles.fig_u.add_tools(HoverTool(tooltips=[("y", "@y{0.0000}"),
                                                      ("u nonlocal", "@u{0.0000e}")],
                                            mode="hline", renderers=[self.lines["u"]]))
-        profiles.fig_u.x_range.renderers = [*profiles.fig_u.x_range.renderers, self.lines["u"]]
         self.u_item = next(item for item in profiles.fig_u.legend.items
                            if self.lines["u"] in item.renderers)
         self.u_item.visible = False
@@ -99,7 +103,7 @@ class NonlocalProfiles:
         self.log_local = ColumnDataSource(data={"y": [], "u": [], "rate": []}, name="log_local")
         self.log_nonlocal = ColumnDataSource(data={"y": [], "u": [], "rate": []},
                                              name="log_nonlocal")
-        common = dict(y_range=profiles.y_range, height=height, tools=TOOLS, x_axis_type="log",
+        common = dict(y_range=profiles.y_star, height=height, tools=TOOLS, x_axis_type="log",
                       sizing_mode="stretch_width", min_width=250, y_axis_label="y* = y/H")
         self.fig_u = figure(title="Velocity, log scale", x_axis_label="u* (log)", **common)
         self.fig_rate = figure(title="Shear rate, log scale", x_axis_label="|γ̇*| (log)",
@@ -111,7 +115,8 @@ class NonlocalProfiles:
             fig.hspan(y="y", source=profiles.edges, line_color=COLORS["ref"],
                       line_dash="dotdash", line_width=1.5)
             local = fig.line(col, "y", source=self.log_local, color=COLORS["main"],
-                             legend_label="local μ(I)", **_LOCAL_STYLE["nonlocal"])
+                             line_width=1.5, legend_label="local μ(I)",
+                             **_LOCAL_STYLE["nonlocal"])
             ngf = fig.line(col, "y", source=self.log_nonlocal, color=NONLOCAL_COLOR,
                            line_width=2.5, legend_label="nonlocal (NGF)")
             fig.add_tools(HoverTool(renderers=[local, ngf], mode="hline", tooltips=[
@@ -124,11 +129,10 @@ class NonlocalProfiles:
                                  background_fill_color="white", background_fill_alpha=0.8,
                                  name="creep_label")
         self.fig_u.add_layout(self.creep_label)
-        self.layout = gridplot([[self.fig_u, self.fig_rate]], toolbar_location="right",
-                               merge_tools=True, sizing_mode="stretch_width")
+        self.figures = [self.fig_u, self.fig_rate]
 
     def _style(self, mode: str) -> None:
-        """Local lines solid (local model) or thin and dashed under the nonlocal ones."""
+        """Local lines solid (local model) or dashed and paler under the nonlocal ones."""
         if mode == self._mode:
             return
         self._mode = mode
@@ -148,10 +152,13 @@ class NonlocalProfiles:
             self._style("local")
             return
         self._style("nonlocal")
-        label = self.profiles.fig_u.yaxis[0].axis_label  # the configuration's y axis
-        for fig in (self.fig_u, self.fig_rate):
-            if fig.yaxis[0].axis_label != label:
-                fig.yaxis[0].axis_label = label
+        entry = core.CONFIGURATIONS[solution.configuration]
+        for fig, x_label in ((self.fig_u, f"{entry.u_label} (log)"),
+                             (self.fig_rate, "|γ̇*| (log)")):
+            if fig.yaxis[0].axis_label != entry.y_label:
+                fig.yaxis[0].axis_label = entry.y_label
+            if fig.xaxis[0].axis_label != x_label:
+                fig.xaxis[0].axis_label = x_label
         p, r = solution.nonlocal_profile, solution.result
         self.source.data = {k: np.asarray(p[k], dtype=float)
                             for k in ("y", "u", "phi", "mu", "I")}
@@ -214,9 +221,7 @@ class NonlocalBetaView(BetaView):
                                                          ("β_c", "@beta_c{0.0000}")]))
         self.fig_threshold.legend.location = "top_right"
         self.fig_threshold.legend.label_text_font_size = "9pt"
-        self.layout = gridplot([[self.fig_umax, self.fig_plug], [self.fig_threshold, None]],
-                               toolbar_location="right", merge_tools=True,
-                               sizing_mode="stretch_width")
+        self.figures = [*self.figures, self.fig_threshold]
 
     def refresh_threshold(self, A: float, form: str, rheology: core.Rheology) -> None:
         """Recompute β_c(Λ) over the Λ grid (no-op when A, the form and μs stay)."""
@@ -298,9 +303,7 @@ class NonlocalFlowRuleView(FlowRuleView):
         self.fig_rule.add_layout(self.rule_note)
         self.fig_rule.legend.location = "top_left"
         self.fig_rule.legend.label_text_font_size = "9pt"
-        self.layout = gridplot([[self.fig_fr, self.fig_phase], [self.fig_rule, None]],
-                               toolbar_location="right", merge_tools=True,
-                               sizing_mode="stretch_width")
+        self.figures = [*self.figures, self.fig_rule]
 
     def refresh_ngf(self, theta: float, A: float, form: str, rheology: core.Rheology) -> float:
         """Recompute the NGF curves (no-op when unchanged); return h_stop(θ)/d of NGF."""

@@ -178,7 +178,7 @@ def test_switching_the_model_draws_and_hides_the_overlay(explorer):
     assert explorer.state.numbers.A == 0.1
     panel.model.value = "local"
     assert not panel.pane.visible and not panel.overlay.lines["u"].visible
-    assert profiles.u_line.glyph.line_width == 2.5 and profiles.u_line.glyph.line_dash == []
+    assert profiles.u_line.glyph.line_dash == [] and profiles.u_line.glyph.line_alpha == 1.0
 
 
 def test_beta_view_shows_the_nonlocal_threshold(explorer):
