@@ -4,7 +4,8 @@ r""""Copy as Python": the :mod:`muI_core` code that reproduces the explorer's cu
 the configuration's solver of the page's model (``Configuration.solver(kind)``: local
 μ(I), or the nonlocal NGF solver with its amplitude ``A`` and ``form``) called with every
 dimensionless number by keyword (``repr`` of each float, so the values round-trip
-exactly), the grid size ``n`` the page uses, and
+exactly; in the nonlocal model after the local reference ``local``, which the page solves
+first), the grid size ``n`` the page uses, and
 ``print`` lines for the regime and every scalar the result carries. Everything comes from
 the configuration's entry in :data:`muI_core.CONFIGURATIONS` (its solver and its numbers),
 so a new configuration needs nothing here. In SI mode the script also lists the SI inputs
@@ -71,13 +72,20 @@ def python_snippet(state: ExplorerState) -> str:
         si = ", ".join(f"{q.name} = {getattr(state.si, q.name)!r} {q.unit.strip('[-]')}".rstrip()
                        for q in entry.si_quantities if hasattr(state.si, q.name))
         body.append(f"# SI inputs of the page: {si}; the numbers below are what they give.")
+    names = ["Rheology", solver]
+    if kind != "local":
+        # the page solves the local model first: its profile is the dashed reference
+        local = entry.solve.__name__
+        own = ", ".join(f"{q.name}={getattr(state.numbers, q.name)!r}" for q in entry.numbers)
+        body.append(f"local = {local}({own}, rheology=rheology, n={PROFILE_POINTS})"
+                    "  # the reference")
+        names.insert(1, local)
     body.append(f"r = {solver}({numbers}, rheology=rheology, n={PROFILE_POINTS})")
     body.append('print(f"regime: {r.regime}")')
     solution = state.solve()
     result = solution.result if kind == "local" else solution.nonlocal_result
     if result is not None:
         body += [f'print(f"{name} = {{r.{name}:.10g}}")' for name in headline_scalars(result)]
-    names = ["Rheology", solver]
     if result is None:
         # No steady state here (or an invalid rheology): the script prints the library's error.
         names.insert(0, "MuIError")

@@ -92,6 +92,8 @@ def test_snippet_reproduces_the_profile_exactly():
         page = sol.nonlocal_result if state.model == "nonlocal" else sol.result
         assert type(namespace["r"]) is type(page)
         assert (namespace["r"].u == page.u).all() and (namespace["r"].y == page.y).all()
+        if state.model == "nonlocal":  # the local reference the page draws beside it
+            assert (namespace["local"].u == sol.result.u).all()
         assert namespace["rheology"] == state.rheology.rheology()
 
 
