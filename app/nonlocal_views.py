@@ -67,8 +67,8 @@ class NonlocalProfiles:
     ``show(solution)`` draws the nonlocal profile (or hides it in the local model) and
     restyles the local lines as the dashed reference; the lines are drawn in y* and u* (the
     profiles' extra ranges :data:`app.plots.Y_STAR`, :data:`app.plots.U_STAR`), so they sit
-    right on the SI axes too. ``figures`` are the log view (u* and |γ̇*| against y*, zoomed
-    with the profiles' y* range, with their marks).
+    right on the SI axes too. ``figures`` are the log view: u (in the velocity panel's units)
+    and |γ̇*| against the profiles' y axis (shared, zoomed with them), with their marks.
     """
 
     title = "Creep on a log scale (nonlocal model)"
@@ -99,21 +99,24 @@ class NonlocalProfiles:
         self.local_item = next(item for item in profiles.fig_u.legend.items
                                if profiles.u_line in item.renderers)
         self._local_label = self.local_item.label
-        # The log view: the local and nonlocal u* and |γ̇*|, clipped at LOG_FLOOR.
+        # The log view: the local and nonlocal u and |γ̇*|, clipped at LOG_FLOOR, on the
+        # profiles' axes (y and u in SI in SI mode; the marks in y*).
         self.log_local = ColumnDataSource(data={"y": [], "u": [], "rate": []}, name="log_local")
         self.log_nonlocal = ColumnDataSource(data={"y": [], "u": [], "rate": []},
                                              name="log_nonlocal")
-        common = dict(y_range=profiles.y_star, height=height, tools=TOOLS, x_axis_type="log",
-                      sizing_mode="stretch_width", min_width=250, y_axis_label="y* = y/H")
+        common = dict(y_range=profiles.y_range, height=height, tools=TOOLS, x_axis_type="log",
+                      sizing_mode="stretch_width", min_width=250,
+                      y_axis_label=profiles.fig_u.yaxis[0].axis_label,
+                      extra_y_ranges={Y_STAR: profiles.y_star})
         self.fig_u = figure(title="Velocity, log scale", x_axis_label="u* (log)", **common)
         self.fig_rate = figure(title="Shear rate, log scale", x_axis_label="|γ̇*| (log)",
                                **common)
         for fig, col in ((self.fig_u, "u"), (self.fig_rate, "rate")):
             for name in ("static", "creep"):
                 fig.hstrip(y0="y0", y1="y1", source=profiles.regions[name], line_alpha=0.0,
-                           level="underlay", **MARK_STYLES[name]["fill"])
+                           level="underlay", y_range_name=Y_STAR, **MARK_STYLES[name]["fill"])
             fig.hspan(y="y", source=profiles.edges, line_color=COLORS["ref"],
-                      line_dash="dotdash", line_width=1.5)
+                      line_dash="dotdash", line_width=1.5, y_range_name=Y_STAR)
             local = fig.line(col, "y", source=self.log_local, color=COLORS["main"],
                              line_width=1.5, legend_label="local μ(I)",
                              **_LOCAL_STYLE["nonlocal"])
@@ -148,23 +151,25 @@ class NonlocalProfiles:
         """Draw ``solution``'s nonlocal profile (hidden in the local model)."""
         if solution.profile is None:
             return
+        y_label = self.profiles.fig_u.yaxis[0].axis_label  # the profiles' axes (SI or not)
+        for fig, x_label in ((self.fig_u, f"{self.profiles.fig_u.xaxis[0].axis_label} (log)"),
+                             (self.fig_rate, "|γ̇*| (log)")):
+            if fig.yaxis[0].axis_label != y_label:
+                fig.yaxis[0].axis_label = y_label
+            if fig.xaxis[0].axis_label != x_label:
+                fig.xaxis[0].axis_label = x_label
         if not _nonlocal(solution):
             self._style("local")
             return
         self._style("nonlocal")
-        entry = core.CONFIGURATIONS[solution.configuration]
-        for fig, x_label in ((self.fig_u, f"{entry.u_label} (log)"),
-                             (self.fig_rate, "|γ̇*| (log)")):
-            if fig.yaxis[0].axis_label != entry.y_label:
-                fig.yaxis[0].axis_label = entry.y_label
-            if fig.xaxis[0].axis_label != x_label:
-                fig.xaxis[0].axis_label = x_label
         p, r = solution.nonlocal_profile, solution.result
         self.source.data = {k: np.asarray(p[k], dtype=float)
                             for k in ("y", "u", "phi", "mu", "I")}
-        self.log_local.data = {"y": np.asarray(r.y), "u": clipped(r.u),
+        ys, us = self.profiles.y_scale, self.profiles.u_scale  # y*, u* -> the axes' units
+        self.log_local.data = {"y": np.asarray(r.y) * ys, "u": clipped(np.asarray(r.u) * us),
                                "rate": clipped(r.gamma_dot)}
-        self.log_nonlocal.data = {"y": np.asarray(p["y"]), "u": clipped(p["u"]),
+        self.log_nonlocal.data = {"y": np.asarray(p["y"]) * ys,
+                                  "u": clipped(np.asarray(p["u"]) * us),
                                   "rate": clipped(p["gamma_dot"])}
         creep = getattr(solution.nonlocal_result, "creep_length", 0.0)
         self.creep_label.text = f"creep length ℓ = {creep:.3g} d" if creep > 0 else ""

@@ -221,3 +221,15 @@ def test_every_view_has_a_nonlocal_status():
         nr, r = entry.run(kind="nonlocal"), entry.run()
         words = view.nonlocal_status(nr, r, entry.defaults(), core.GLASS_BEADS)
         assert words.text.startswith("<br>**Nonlocal (NGF, kh2015, A = 0.48)**")
+
+
+def test_the_log_view_follows_the_si_axes(explorer):
+    s = explorer.state
+    assert not s.commit((s, "units", "si"), (s, "model", "nonlocal"))
+    overlay = explorer.nonlocal_panel.overlay
+    assert overlay.fig_u.yaxis[0].axis_label == explorer.profiles.fig_u.yaxis[0].axis_label \
+        == "y [mm]"
+    # H = 1 cm: the layer's top at 10 mm; u in m/s (U0 = 0.1 m/s), the plate's speed at the top
+    assert overlay.log_nonlocal.data["y"][-1] == pytest.approx(10.0, rel=1e-12)
+    assert overlay.log_nonlocal.data["u"][-1] == pytest.approx(0.1, rel=1e-12)
+    assert "m/s" in overlay.fig_u.xaxis[0].axis_label
