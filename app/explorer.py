@@ -89,8 +89,13 @@ class Explorer(pn.viewable.Viewer):
 
     # ----------------------------------------------------------------- widgets
     def _commit(self, owner: param.Parameterized, name: str, value: object) -> str:
-        """Every user edit: one all-or-nothing change of the state (the widgets' commit)."""
-        return self.state.commit((owner, name, value))
+        """Every user edit: one all-or-nothing change of the state (the widgets' commit).
+
+        The document is held meanwhile: every model the change touches (plots, status,
+        number boxes, the URL) goes to the browser in one message.
+        """
+        with pn.io.hold():
+            return self.state.commit((owner, name, value))
 
     def _choice(self, widget_class, owner: param.Parameterized, name: str, label: str,
                 **kwargs) -> pn.widgets.Widget:

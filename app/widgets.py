@@ -13,18 +13,24 @@ it or returns why not. A refused value is never left in a box: the box is set
 back to the value actually used. The number boxes carry no ``start``/``end``, so
 the browser does not clamp an out-of-range number silently either; the server
 refuses it with a reason.
+
+The slider is a :class:`ImmediateFloatSlider`: Panel processes its value as soon as it
+arrives instead of after its 50 ms batching delay (``Syncable._debounce``), a private
+Panel API pinned in ``pyproject.toml`` and checked by ``tests/app/test_app_view.py``.
 """
 
 from __future__ import annotations
 
 import math
+import typing
 from collections.abc import Callable
 
 import panel as pn
 import param
 from bokeh.models import CustomJSTickFormatter
 
-__all__ = ["ParameterSlider", "ParameterInput", "bind_choice", "direct_commit"]
+__all__ = ["ImmediateFloatSlider", "ParameterSlider", "ParameterInput", "bind_choice",
+           "direct_commit"]
 
 _LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
 
@@ -66,6 +72,19 @@ def bind_choice(widget: pn.widgets.Widget, owner: param.Parameterized, pname: st
     return widget
 
 
+class ImmediateFloatSlider(pn.widgets.FloatSlider):
+    """Panel's ``FloatSlider`` whose value changes skip Panel's 50 ms batching delay.
+
+    Panel holds every browser change of a widget for ``_debounce`` (50 ms) before its
+    watchers run, except the properties listed in ``_priority_changes``
+    (``panel.reactive.Syncable._server_change``, Panel 1.9). A slider move then costs
+    its own round trip only; changes arriving while one is processed still merge
+    into one (Panel queues them in ``_events``), so a fast drag does not pile up.
+    """
+
+    _priority_changes: typing.ClassVar[list[str]] = ["value"]
+
+
 class ParameterSlider(pn.viewable.Viewer):
     """Slider + number box for the numeric parameter ``owner.<pname>``.
 
@@ -96,7 +115,7 @@ class ParameterSlider(pn.viewable.Viewer):
         self._start, self._end = (math.log10(lo), math.log10(hi)) if log else (lo, hi)
         key = key or pname
         fmt = CustomJSTickFormatter(code=_LOG_FORMAT) if log else "0[.]000"
-        self.slider = pn.widgets.FloatSlider(
+        self.slider = ImmediateFloatSlider(
             label=label, start=self._start, end=self._end,
             step=(self._end - self._start) / steps, value=self._to_slider(getattr(owner, pname)),
             format=fmt, show_value=False, sizing_mode="stretch_width", margin=(5, 5, 5, 10),

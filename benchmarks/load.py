@@ -142,6 +142,9 @@ class ProtocolSession:
             HTTPRequest(ws_url, headers=headers, request_timeout=timeout,
                         connect_timeout=timeout),
             subprotocols=["bokeh", token], max_message_size=512 * 2**20)
+        # As browsers do: no Nagle delay on the three frames of a message (without it
+        # the later frames wait for the server's delayed ACK, ~40 ms on Linux).
+        self.ws.protocol.set_nodelay(True)
         ack = await self._read_message()
         if ack[0]["msgtype"] != "ACK":
             raise RuntimeError(f"expected ACK, got {ack[0]['msgtype']}")
