@@ -38,9 +38,10 @@ from app.plots import ProfileFigures  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
+from app.updates import set_changed  # noqa: E402
 from app.url import bind_url  # noqa: E402
 from app.views import VIEWS  # noqa: E402
-from app.widgets import ParameterInput, ParameterSlider, bind_choice  # noqa: E402
+from app.widgets import HTMLText, ParameterInput, ParameterSlider, bind_choice  # noqa: E402
 
 __all__ = ["Explorer", "sync_with_url", "create_app"]
 
@@ -177,10 +178,10 @@ class Explorer(pn.viewable.Viewer):
         # innerHTML in the browser (a Bokeh Div re-lays out the page, ~15 ms).
         # Height reserved for four lines: the plots and the map below do not move when
         # the status rewraps (a fifth line, e.g. SI + three warnings, still grows it).
-        self.status = pn.pane.HTML("", disable_math=True, sizing_mode="stretch_width",
-                                   css_classes=["regime-status"], margin=(5, 10),
-                                   styles={"font-size": "14px", "line-height": "1.45",
-                                           "min-height": f"{4 * 1.45}em"})
+        self.status = HTMLText("", disable_math=True, sizing_mode="stretch_width",
+                               css_classes=["regime-status"], margin=(5, 10),
+                               styles={"font-size": "14px", "line-height": "1.45",
+                                       "min-height": f"{4 * 1.45}em"})
         self.profile_pane = pn.pane.Bokeh(self.profiles.layout, sizing_mode="stretch_width")
         # One pane per extra view; only the current configuration's are visible (and drawn).
         self.view_panes = {
@@ -260,9 +261,9 @@ class Explorer(pn.viewable.Viewer):
             slider.disabled = si_mode and name not in si_names
             if name in numbers and (view.window is None or view.window.number != name):
                 slider.label = _slider_label(numbers[name])
-        self.si_card.visible = si_mode
+        set_changed(self.si_card, visible=si_mode)
         for name, box in self.si_inputs.items():
-            box.input.visible = name in si_names
+            set_changed(box.input, visible=name in si_names)
         # Profiles (kept on the last valid state when there is no solution).
         if sol.profile is not None:
             self.profiles.update(sol, entry, view, rheology)
@@ -272,22 +273,22 @@ class Explorer(pn.viewable.Viewer):
             self.profiles.source.data = {k: [] for k in self.profiles.source.data}
             self.solution = None
             self.status.object = "<b>No profile to show</b> (see the message above)."
-        self.download.filename = f"muI_{key}_profiles.csv"
+        set_changed(self.download, filename=f"muI_{key}_profiles.csv")
         # Messages.
         messages = [s.refusal] if s.refusal else []
         messages += [sol.message] if sol.message else []
-        self.message.param.update(
-            object=markup.paragraphs(messages), visible=bool(messages),
+        set_changed(
+            self.message, object=markup.paragraphs(messages), visible=bool(messages),
             styles=markup.banner_styles(sol.severity if sol.message else "danger"))
-        self.url_alert.param.update(object=markup.paragraphs(self.url_messages),
-                                    visible=bool(self.url_messages))
+        set_changed(self.url_alert, object=markup.paragraphs(self.url_messages),
+                    visible=bool(self.url_messages))
         if si_mode:
-            self.si_numbers.object = markup.paragraphs([", ".join(
-                f"{q.symbol} = {getattr(s.numbers, q.name):.4g}" for q in entry.numbers)])
+            set_changed(self.si_numbers, object=markup.paragraphs([", ".join(
+                f"{q.symbol} = {getattr(s.numbers, q.name):.4g}" for q in entry.numbers)]))
         # Extra views: only the current configuration's are visible and redrawn.
         current = {cls.name for cls in view.extra_views}
         for name, pane in self.view_panes.items():
-            pane.visible = name in current
+            set_changed(pane, visible=name in current)
         if rheology is None:
             return
         for name in current:

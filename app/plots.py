@@ -24,6 +24,7 @@ from bokeh.palettes import Colorblind8
 from bokeh.plotting import figure
 
 import muI_core as core
+from app.updates import set_changed, set_columns
 
 __all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "intervals"]
 
@@ -185,18 +186,18 @@ class ProfileFigures:
         """
         if solution.profile is None:
             return
-        self.source.data = {k: np.asarray(solution.profile[k], dtype=float)
-                            for k in _PROFILE_COLUMNS}
+        set_columns(self.source, {k: np.asarray(solution.profile[k], dtype=float)
+                                  for k in _PROFILE_COLUMNS})
         for fig in self.figures:
-            fig.yaxis.axis_label = entry.y_label
-        self.fig_u.xaxis.axis_label = entry.u_label
+            set_changed(fig.yaxis[0], axis_label=entry.y_label)
+        set_changed(self.fig_u.xaxis[0], axis_label=entry.u_label)
         has_reference = bool(view.reference_label)
-        self.u_linear_line.visible = has_reference
-        self.u_linear_item.visible = has_reference
+        set_changed(self.u_linear_line, visible=has_reference)
+        set_changed(self.u_linear_item, visible=has_reference)
         if has_reference:
-            self.u_linear_item.label = {"value": view.reference_label}
-        self.fig_u.legend.location = view.legend_locations["u"]
-        self.fig_phi.legend.location = view.legend_locations["phi"]
+            set_changed(self.u_linear_item, label={"value": view.reference_label})
+        set_changed(self.fig_u.legend[0], location=view.legend_locations["u"])
+        set_changed(self.fig_phi.legend[0], location=view.legend_locations["phi"])
         self._show_regions(solution, view)
         if rheology is not None:
             self._show_references(solution, rheology)
@@ -222,25 +223,25 @@ class ProfileFigures:
             self.edges.data = {"y": edges}
         if label is None:
             label = (0.9, view.region_labels.get(solution.regime, ""))
-        self.region_label.update(y=label[0], text=label[1])
+        set_changed(self.region_label, y=label[0], text=label[1])
         if edges:
-            self.yc_label.update(y=edges[0], text=f"yield surface y = {edges[0]:.3f}")
+            set_changed(self.yc_label, y=edges[0], text=f"yield surface y = {edges[0]:.3f}")
         else:
-            self.yc_label.text = ""
+            set_changed(self.yc_label, text="")
 
     def _show_references(self, solution, rheology) -> None:
         phi, mu = solution.profile["phi"], solution.profile["mu"]
         lo = min(float(np.min(phi)), 0.975 * rheology.phi_max)
         hi = max(float(np.max(phi)), rheology.phi_max)
         pad = 0.04 * (hi - lo)
-        self.fig_phi.x_range.update(start=lo - pad, end=hi + pad)
+        set_changed(self.fig_phi.x_range, start=lo - pad, end=hi + pad)
         lo = min(float(np.min(mu)), rheology.mu_s)
         hi = max(float(np.max(mu)), rheology.mu_2)
         pad = 0.05 * (hi - lo)
-        self.fig_mu.x_range.update(start=lo - pad, end=hi + 2 * pad)
-        self.mu_s_span.location = rheology.mu_s
-        self.mu_2_span.location = rheology.mu_2
-        self.mu_labels[0].x = rheology.mu_s
-        self.mu_labels[1].x = rheology.mu_2
-        self.phi_max_span.location = rheology.phi_max
-        self.phi_tol_span.location = rheology.phi_max * 0.98
+        set_changed(self.fig_mu.x_range, start=lo - pad, end=hi + 2 * pad)
+        set_changed(self.mu_s_span, location=rheology.mu_s)
+        set_changed(self.mu_2_span, location=rheology.mu_2)
+        set_changed(self.mu_labels[0], x=rheology.mu_s)
+        set_changed(self.mu_labels[1], x=rheology.mu_2)
+        set_changed(self.phi_max_span, location=rheology.phi_max)
+        set_changed(self.phi_tol_span, location=rheology.phi_max * 0.98)

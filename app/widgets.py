@@ -29,7 +29,9 @@ import panel as pn
 import param
 from bokeh.models import CustomJSTickFormatter
 
-__all__ = ["ImmediateFloatSlider", "ParameterSlider", "ParameterInput", "bind_choice",
+from app.updates import set_changed
+
+__all__ = ["HTMLText", "ImmediateFloatSlider", "ParameterSlider", "ParameterInput", "bind_choice",
            "direct_commit"]
 
 _LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
@@ -83,6 +85,26 @@ class ImmediateFloatSlider(pn.widgets.FloatSlider):
     """
 
     _priority_changes: typing.ClassVar[list[str]] = ["value"]
+    # Nor does a move raise Panel's process-wide busy flag (``pn.state.busy``, for loading
+    # indicators, which this page has none of): its bookkeeping cost ~2 ms per move.
+    _busy__ignore: typing.ClassVar[list[str]] = ["value"]
+
+
+class HTMLText(pn.pane.HTML):
+    """Panel's ``HTML`` pane whose ``object`` changes send the new text only.
+
+    On every change of ``object`` Panel's pane recomputes each property of its Bokeh
+    model (design, styles, stylesheets) and assigns them all again
+    (``HTMLBasePane._update``, Panel 1.9), most of the server's cost of a status line
+    that changes on every slider move. The text goes through the pane's own
+    transformation (``_transform_object``: sanitizing if asked, then escaping for the
+    model), so the browser shows exactly what the stock pane would.
+    """
+
+    def _update(self, ref: str, model) -> None:
+        text = self._transform_object(self.object)["object"]
+        if model.text != text:
+            model.text = text
 
 
 class ParameterSlider(pn.viewable.Viewer):
@@ -157,8 +179,8 @@ class ParameterSlider(pn.viewable.Viewer):
 
     @disabled.setter
     def disabled(self, value: bool) -> None:
-        self.slider.disabled = value
-        self.input.disabled = value
+        set_changed(self.slider, disabled=value)
+        set_changed(self.input, disabled=value)
 
     def _to_slider(self, value: float) -> float:
         x = math.log10(value) if (self.log and value > 0) else (self._start if self.log else value)
