@@ -1,0 +1,128 @@
+"""The refresh path of a slider move: no batching delay, one message, only what changed.
+
+The speed itself is measured in ``benchmarks/`` (``load.py``: server CPU per move and
+messages per move beside a bare Panel page; ``browser_latency.py``: change -> painted
+frame). These tests check the mechanisms those figures rest on, including the private
+Panel API they use (Panel is pinned to 1.9.x in ``pyproject.toml``): each fails if
+Panel stops honouring it, and a stock Panel widget is the control showing it can fail.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import sys
+import time
+from pathlib import Path
+
+import panel as pn
+import pytest
+from bokeh.document import Document
+
+from app.widgets import HTMLText, ImmediateFloatSlider
+
+ROOT = Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from benchmarks import load  # noqa: E402
+
+
+class _ServedDocument:
+    """What ``Syncable._server_change`` sees of a served document: a session, a loop."""
+
+    session_context = True
+
+    def __init__(self) -> None:
+        self.timeouts: list[int] = []
+
+    def add_timeout_callback(self, callback, timeout_ms: int) -> None:
+        self.timeouts.append(timeout_ms)
+
+
+def _scheduling(widget_class, monkeypatch) -> tuple[list, list]:
+    """How Panel schedules a browser change of ``value``: (debounce timeouts, immediate)."""
+    immediate = []
+    monkeypatch.setattr(pn.state, "execute", lambda cb, schedule="auto": immediate.append(cb))
+    doc = _ServedDocument()
+    widget = widget_class(start=0.0, end=1.0, value=0.5)
+    try:
+        widget._server_change(doc, "ref", None, "value", 0.5, 0.7)
+    finally:
+        pn.state._change_callbacks.pop(doc, None)
+    return doc.timeouts, immediate
+
+
+def test_slider_values_skip_panels_batching_delay(monkeypatch):
+    timeouts, immediate = _scheduling(ImmediateFloatSlider, monkeypatch)
+    assert timeouts == [] and len(immediate) == 1
+    # Control: Panel's own slider waits for its debounce (50 ms in Panel 1.9).
+    timeouts, immediate = _scheduling(pn.widgets.FloatSlider, monkeypatch)
+    assert timeouts == [pn.widgets.FloatSlider._debounce] and immediate == []
+
+
+def test_a_slider_move_does_not_touch_the_process_wide_busy_flag(monkeypatch):
+    added = []
+    monkeypatch.setattr(pn.state, "_add_busy_event", added.append)
+    monkeypatch.setattr(pn.state, "_remove_busy_event", lambda event_id: None)
+    ImmediateFloatSlider(start=0.0, end=1.0, value=0.5)._process_events({"value": 0.7})
+    assert added == []
+    stock = pn.widgets.FloatSlider(start=0.0, end=1.0, value=0.5)  # control
+    stock._process_events({"value": 0.7})
+    assert len(added) == 1 and stock.value == 0.7
+
+
+@pytest.mark.parametrize("text", ["<b>Flowing</b> layer", "a < b & c", "<script>x</script>"])
+def test_html_text_shows_what_panels_html_pane_shows(text):
+    ours, stock = HTMLText("", disable_math=True), pn.pane.HTML("", disable_math=True)
+    models = [p.get_root(Document()) for p in (ours, stock)]
+    before = models[0].properties_with_values(include_defaults=False)
+    ours.object = stock.object = text
+    assert models[0].text == models[1].text != ""
+    after = models[0].properties_with_values(include_defaults=False)
+    assert {k for k in after if after[k] != before.get(k)} == {"text"}
+
+
+async def _one_move(session: load.ProtocolSession, slider: str, value: float) -> tuple:
+    """Send one move; the PATCH-DOC messages answering it and the seconds to the first."""
+    t0 = time.perf_counter()
+    await session._send("PATCH-DOC", {"events": [
+        {"kind": "ModelChanged", "model": {"id": slider}, "attr": "value", "new": value}]})
+    patches, first = [], None
+    while True:
+        try:
+            header, content, _ = await asyncio.wait_for(session._read_message(), 0.5)
+        except TimeoutError:
+            return patches, first
+        if header["msgtype"] == "PATCH-DOC":
+            patches.append(content)
+            first = first or time.perf_counter() - t0
+
+
+async def _moves(url: str, values: list[float]) -> tuple[list, list, dict]:
+    session = load.ProtocolSession(url)
+    await session.open()
+    session._reader.cancel()
+    try:
+        slider = session.find(css_class="lambda-slider")
+        out = [await _one_move(session, slider, v) for v in values]
+        return [p for p, _ in out], [t for _, t in out], session.models
+    finally:
+        await session.close()
+
+
+def test_one_move_is_one_message_sent_at_once_with_only_the_changed_columns(server):
+    values = [math.log10(v) for v in (12.0, 15.0, 25.0, 40.0, 18.0, 30.0, 22.0, 35.0)]
+    patches, seconds, models = load.run_sync(_moves(server.url.rsplit("/", 1)[0], values))
+    # One PATCH-DOC per move: plots, status, number box and URL held together.
+    assert [len(p) for p in patches] == [1] * len(values), patches
+    names = {mid: m["attributes"].get("name") for mid, m in models.items()}
+    for (content,) in patches:
+        changed = {(names.get(ev["model"]["id"]), ev.get("attr")): ev
+                   for ev in content["events"] if "model" in ev}
+        profile = changed[("profile", "data")]
+        # Plane shear has no reference curve (u_linear is NaN throughout): never resent.
+        assert "u_linear" not in profile["cols"] and profile["cols"], profile["cols"]
+    # Panel's batching would hold every change >= 50 ms before processing it: the
+    # fastest of these moves must come back sooner (a floor, not a speed figure).
+    assert min(seconds) < pn.widgets.FloatSlider._debounce / 1e3, seconds
