@@ -184,15 +184,19 @@ class Explorer(pn.viewable.Viewer):
                                        "min-height": f"{4 * 1.45}em"})
         self.profile_pane = pn.pane.Bokeh(self.profiles.layout, sizing_mode="stretch_width")
         # One pane per extra view; only the current configuration's are visible (and drawn).
-        self.view_panes = {
-            name: pn.Column(pn.pane.Markdown(f"### {view.title}", margin=(0, 10)),
-                            *([pn.pane.Markdown(view.note, margin=(0, 10),
-                                                styles={"font-size": "13px"})]
-                              if view.note else []),
-                            pn.pane.Bokeh(view.layout, sizing_mode="stretch_width"),
-                            sizing_mode="stretch_width", css_classes=[f"{name}-view"],
-                            visible=False)
+        # A pane gets its contents when first shown (_render): the views of the other
+        # configurations (~240 Bokeh models) stay out of the page until then, which makes
+        # the page lighter to load and every message cheaper (Bokeh indexes each model).
+        self._view_contents = {
+            name: [pn.pane.Markdown(f"### {view.title}", margin=(0, 10)),
+                   *([pn.pane.Markdown(view.note, margin=(0, 10), styles={"font-size": "13px"})]
+                     if view.note else []),
+                   pn.pane.Bokeh(view.layout, sizing_mode="stretch_width")]
             for name, view in self.views.items()}
+        self.view_panes = {
+            name: pn.Column(sizing_mode="stretch_width", css_classes=[f"{name}-view"],
+                            visible=False)
+            for name in self.views}
         self.equations = pn.Card(pn.pane.Markdown(EQUATIONS_MARKDOWN),
                                  title="Equations and the meaning of each number",
                                  collapsed=True, sizing_mode="stretch_width",
@@ -288,6 +292,8 @@ class Explorer(pn.viewable.Viewer):
         # Extra views: only the current configuration's are visible and redrawn.
         current = {cls.name for cls in view.extra_views}
         for name, pane in self.view_panes.items():
+            if name in current and not pane.objects:
+                pane.objects = self._view_contents[name]
             set_changed(pane, visible=name in current)
         if rheology is None:
             return

@@ -22,6 +22,7 @@ Panel API pinned in ``pyproject.toml`` and checked by ``tests/app/test_app_view.
 from __future__ import annotations
 
 import math
+import time
 import typing
 from collections.abc import Callable
 
@@ -75,19 +76,33 @@ def bind_choice(widget: pn.widgets.Widget, owner: param.Parameterized, pname: st
 
 
 class ImmediateFloatSlider(pn.widgets.FloatSlider):
-    """Panel's ``FloatSlider`` whose value changes skip Panel's 50 ms batching delay.
+    """Panel's ``FloatSlider`` whose isolated value changes skip Panel's batching delay.
 
     Panel holds every browser change of a widget for ``_debounce`` (50 ms) before its
     watchers run, except the properties listed in ``_priority_changes``
-    (``panel.reactive.Syncable._server_change``, Panel 1.9). A slider move then costs
-    its own round trip only; changes arriving while one is processed still merge
-    into one (Panel queues them in ``_events``), so a fast drag does not pile up.
+    (``panel.reactive.Syncable._server_change`` reads it once per change it schedules,
+    Panel 1.9). Here ``value`` is listed when the previous change was scheduled more
+    than ``_debounce`` ago: a single move (a click on the track, a key press, the
+    first tick of a drag) is processed at once, while the ticks of a fast drag are
+    batched as Panel does, at most one update per 50 ms, so that the browser is not
+    sent more frames than it can paint. Changes arriving while one is processed
+    merge into one either way (Panel queues them in ``_events``).
     """
 
-    _priority_changes: typing.ClassVar[list[str]] = ["value"]
     # Nor does a move raise Panel's process-wide busy flag (``pn.state.busy``, for loading
     # indicators, which this page has none of): its bookkeeping cost ~2 ms per move.
     _busy__ignore: typing.ClassVar[list[str]] = ["value"]
+
+    def __init__(self, **params) -> None:
+        super().__init__(**params)
+        self._last_scheduled = -math.inf
+
+    @property
+    def _priority_changes(self) -> list[str]:
+        now = time.monotonic()
+        isolated = now - self._last_scheduled > self._debounce / 1e3
+        self._last_scheduled = now
+        return ["value"] if isolated else []
 
 
 class HTMLText(pn.pane.HTML):

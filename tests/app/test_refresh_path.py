@@ -40,25 +40,36 @@ class _ServedDocument:
         self.timeouts.append(timeout_ms)
 
 
-def _scheduling(widget_class, monkeypatch) -> tuple[list, list]:
-    """How Panel schedules a browser change of ``value``: (debounce timeouts, immediate)."""
-    immediate = []
-    monkeypatch.setattr(pn.state, "execute", lambda cb, schedule="auto": immediate.append(cb))
+def _scheduling(widget_class, monkeypatch, pauses=(0.0,)) -> list:
+    """How Panel schedules browser changes of ``value`` sent after ``pauses`` [s]:
+    'now' or the debounce delay [ms] of each."""
+    how = []
+    monkeypatch.setattr(pn.state, "execute", lambda cb, schedule="auto": how.append("now"))
     doc = _ServedDocument()
     widget = widget_class(start=0.0, end=1.0, value=0.5)
     try:
-        widget._server_change(doc, "ref", None, "value", 0.5, 0.7)
+        for k, pause in enumerate(pauses):
+            time.sleep(pause)
+            widget._events.clear()  # the previous change has been processed
+            widget._server_change(doc, "ref", None, "value", 0.5, 0.6 + 0.01 * k)
+            how += doc.timeouts
+            doc.timeouts.clear()
     finally:
         pn.state._change_callbacks.pop(doc, None)
-    return doc.timeouts, immediate
+    return how
 
 
-def test_slider_values_skip_panels_batching_delay(monkeypatch):
-    timeouts, immediate = _scheduling(ImmediateFloatSlider, monkeypatch)
-    assert timeouts == [] and len(immediate) == 1
-    # Control: Panel's own slider waits for its debounce (50 ms in Panel 1.9).
-    timeouts, immediate = _scheduling(pn.widgets.FloatSlider, monkeypatch)
-    assert timeouts == [pn.widgets.FloatSlider._debounce] and immediate == []
+def test_single_slider_moves_skip_panels_batching_delay(monkeypatch):
+    debounce = pn.widgets.FloatSlider._debounce  # 50 ms in Panel 1.9
+    assert _scheduling(ImmediateFloatSlider, monkeypatch, (0.0, 0.1, 0.1)) == ["now"] * 3
+    # Control: Panel's own slider waits for its debounce.
+    assert _scheduling(pn.widgets.FloatSlider, monkeypatch) == [debounce]
+
+
+def test_the_ticks_of_a_fast_drag_are_batched_as_panel_does(monkeypatch):
+    debounce = pn.widgets.FloatSlider._debounce
+    ticks = _scheduling(ImmediateFloatSlider, monkeypatch, (0.0, 0.005, 0.005, 0.2))
+    assert ticks == ["now", debounce, debounce, "now"]
 
 
 def test_a_slider_move_does_not_touch_the_process_wide_busy_flag(monkeypatch):
