@@ -73,6 +73,7 @@ _GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
 # (t**14 < 1e-18 relative to the first term).
 _Z_SWITCH = LOG1PMX_MAX = 0.1
 _ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
+_ATANH_TAIL_2 = tuple(2.0 * c for c in _ATANH_TAIL)  # with the factor 2 folded in
 
 
 def _log1pmx(z):
@@ -90,12 +91,11 @@ def _log1pmx_array(z):
     d = z + 2.0
     t = z / d
     t2 = t * t
-    acc = t2 * _ATANH_TAIL[-1]
-    acc += _ATANH_TAIL[-2]
-    for c in _ATANH_TAIL[-3::-1]:
+    acc = t2 * _ATANH_TAIL_2[-1]
+    acc += _ATANH_TAIL_2[-2]
+    for c in _ATANH_TAIL_2[-3::-1]:
         acc *= t2
         acc += c
-    t *= 2.0
     t *= t2
     t *= acc
     zz = z * z
@@ -152,45 +152,113 @@ def integrand_log_slope(rho, rho_c, kappa, law):
 
 def antiderivative(rho, rho_c, kappa, law, xp):
     """H(rho) = integral of h from 0 to rho, evaluated without cancellation."""
+    if xp is ScalarMath:
+        return antiderivative_and_integrand(rho, rho_c, kappa, law)[0]
+    return _antiderivative_array(rho, rho_c, kappa, law)
+
+
+def antiderivative_and_integrand(rho, rho_c, kappa, law):
+    """(H(rho), h(rho)) for a float rho, sharing their common terms (root solves)."""
     w2 = 1.0 + kappa * rho
-    w = xp.sqrt(w2)
-    wm1 = kappa * rho / (w + 1.0)  # w - 1
+    w = math.sqrt(w2)
+    w5 = w2 * w2 * w
     if law == "linear":
         q = rho / (w + 1.0)  # (w - 1) / kappa; no overflow for huge rho
-        return 2.0 * q * q * (2.0 * w + 1.0) / (3.0 * w2 * w)
+        return 2.0 * q * q * (2.0 * w + 1.0) / (3.0 * w2 * w), rho / w5
     b2 = 1.0 + kappa
     b = math.sqrt(b2)
+    wm1 = kappa * rho / (w + 1.0)  # w - 1
     bmw = kappa * rho_c / (b + w)  # b - w, from 1 - rho
     z = 2.0 * b * wm1 / (bmw * (b + 1.0))
     cubic = wm1 * wm1 * (2.0 * w + 1.0) / (3.0 * b2 * w2 * w)
     c_log = kappa / (2.0 * b2 * b2 * b)
-    if xp is ScalarMath:
-        if z < _Z_SWITCH:
-            inner = cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * _log1pmx(z)
-        else:
-            inner = cubic - wm1 / (b2 * b2 * w) + c_log * math.log1p(z)
-        return (2.0 / kappa) * inner
+    if z < _Z_SWITCH:
+        inner = cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * _log1pmx(z)
+    else:
+        inner = cubic - wm1 / (b2 * b2 * w) + c_log * math.log1p(z)
+    return (2.0 / kappa) * inner, rho / rho_c / w5
+
+
+def _antiderivative_array(rho, rho_c, kappa, law):
+    """antiderivative() for ndarrays: the same two forms, in place, constants folded.
+
+    Where ``rho`` increases along the array (a profile) the entries with z < _Z_SWITCH are
+    a prefix and each form works on a slice; otherwise on boolean masks.
+    """
+    t = rho * kappa
+    w2 = t + 1.0
+    w = np.sqrt(w2)
+    if law == "linear":
+        q = rho / (w + 1.0)  # (w - 1) / kappa; no overflow for huge rho
+        q *= q
+        q *= w * (4.0 / 3.0) + (2.0 / 3.0)
+        q /= w2
+        q /= w
+        return q
+    b = math.sqrt(1.0 + kappa)
+    wm1 = t
+    wm1 /= w + 1.0
+    bmw = rho_c * kappa
+    bmw /= w + b
+    z = wm1 * (2.0 * b / (b + 1.0))
+    z /= bmw
     small = z < _Z_SWITCH
-    n_small = np.count_nonzero(small)
+    n_small = int(np.count_nonzero(small))
+    if n_small == 0:
+        return _inner_large(wm1, w, w2, z, kappa, b)
     if n_small == z.size:
-        inner = cubic + wm1 * wm1 / (b2 * b * w * bmw) + c_log * _log1pmx_array(z)
-    elif n_small == 0:
-        inner = cubic - wm1 / (b2 * b2 * w) + c_log * np.log1p(z)
-    else:  # each form on its own entries only
-        inner = np.empty_like(z)
+        return _inner_small(wm1, w, w2, bmw, z, kappa, b)
+    out = np.empty_like(z)
+    if small[:n_small].all():  # increasing z: a prefix
+        s, g = slice(0, n_small), slice(n_small, None)
+    else:
         s, g = small, ~small
-        wm1_s = wm1[s]
-        inner[s] = (cubic[s] + wm1_s * wm1_s / (b2 * b * w[s] * bmw[s])
-                    + c_log * _log1pmx_array(z[s]))
-        inner[g] = cubic[g] - wm1[g] / (b2 * b2 * w[g]) + c_log * np.log1p(z[g])
-    return (2.0 / kappa) * inner
+    out[s] = _inner_small(wm1[s], w[s], w2[s], bmw[s], z[s], kappa, b)
+    out[g] = _inner_large(wm1[g], w[g], w2[g], z[g], kappa, b)
+    return out
+
+
+def _cubic_part(wm1, w, w2, kappa, b2):
+    """(2/kappa) (2w+1) / (3 b^2 w^2): the cubic term of H divided by (w-1)^2/w."""
+    c = w * (4.0 / (3.0 * kappa * b2))
+    c += 2.0 / (3.0 * kappa * b2)
+    c /= w2
+    return c
+
+
+def _inner_small(wm1, w, w2, bmw, z, kappa, b):
+    """H for z < _Z_SWITCH: (2/kappa)[cubic + (w-1)^2/(b^3 w (b-w)) + kappa/(2 b^5) log1pmx(z)]."""
+    b2 = b * b
+    q = wm1 * wm1
+    q /= w
+    c = _cubic_part(wm1, w, w2, kappa, b2)
+    c += np.divide(2.0 / (kappa * b2 * b), bmw)
+    c *= q
+    lg = _log1pmx_array(z)
+    lg *= 1.0 / (b2 * b2 * b)
+    c += lg
+    return c
+
+
+def _inner_large(wm1, w, w2, z, kappa, b):
+    """H for z >= _Z_SWITCH: (2/kappa)[cubic - (w-1)/(b^4 w) + kappa/(2 b^5) log1p(z)]."""
+    b2 = b * b
+    c = _cubic_part(wm1, w, w2, kappa, b2)
+    c *= wm1
+    c -= 2.0 / (kappa * b2 * b2)
+    c *= wm1
+    c /= w
+    lg = np.log1p(z)
+    lg *= 1.0 / (b2 * b2 * b)
+    c += lg
+    return c
 
 
 #: Closed-form differences H(b) - H(a) are used when they lose at most a factor
-#: 1/_WIDE of precision, i.e. when (b - a) h(b) >= _WIDE H(b); narrower intervals
+#: 1/WIDE of precision, i.e. when (b - a) h(b) >= WIDE H(b); narrower intervals
 #: are integrated by Gauss-Legendre, whose 12 nodes are then exact to rounding
 #: because such an interval is much shorter than its distance to the poles of h.
-_WIDE = 1e-3
+WIDE = 1e-3
 
 
 def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
@@ -203,7 +271,7 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
     if xp is ScalarMath:
         width = b - a
         Hb = antiderivative(b, b_c, kappa, law, xp)
-        if width * integrand(b, b_c, kappa, law, xp) > _WIDE * Hb:
+        if width * integrand(b, b_c, kappa, law, xp) > WIDE * Hb:
             return (Hb - antiderivative(a, a_c, kappa, law, xp)) / width
         return math.fsum(
             wt * integrand(a + width * x, a_c - width * x, kappa, law, xp)
@@ -217,7 +285,7 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
     Hb = antiderivative(b, b_c, kappa, law, xp)
     hb = integrand(b, b_c, kappa, law, xp)
     Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
-    narrow_mask = width * hb <= _WIDE * Hb  # includes every width == 0
+    narrow_mask = width * hb <= WIDE * Hb  # includes every width == 0
     out = np.empty_like(width)
     np.divide(Hb - Ha, width, out=out, where=~narrow_mask)
     narrow = np.flatnonzero(narrow_mask)

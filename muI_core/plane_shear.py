@@ -180,8 +180,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     el = epsilon * Lambda
     x_b = 1.0 + el
     span = kappa - el  # > 0 whenever the whole gap can flow (full law)
-    log_alpha = math.log(alpha)
-    log_L_I0 = math.log(Lambda) + math.log(I0)
+    log_L_I0_el = math.log(Lambda) + math.log(I0) - math.log1p(el) - math.log(alpha)
     xp = K.ScalarMath
 
     def state(theta):
@@ -199,32 +198,40 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         return rho_b, rho_t, rho_t_c, d_rho_b
 
     def residual(theta, slope=True):
-        """f(theta) and df/dtheta (only f when ``slope`` is false)."""
+        """f(theta), df/dtheta (None when ``slope`` is false) and whether df is exact."""
         rho_b, rho_t, rho_t_c, d_rho_b = state(theta)
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         width = el * (1.0 + kappa * rho_b) / kappa  # rho_t - rho_b
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
-        h_t = K.integrand(rho_t, rho_t_c, kappa, law, xp)
-        h_b = K.integrand(rho_b, rho_b_c, kappa, law, xp)
+        H_t, h_t = K.antiderivative_and_integrand(rho_t, rho_t_c, kappa, law)
+        if width * h_t > K.WIDE * H_t:  # the closed-form difference loses < 1/WIDE
+            H_b, h_b = K.antiderivative_and_integrand(rho_b, rho_b_c, kappa, law)
+            mean_h = (H_t - H_b) / width
+        else:
+            mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
+            h_b = K.integrand(rho_b, rho_b_c, kappa, law, xp)
         w_t2 = 1.0 + kappa * rho_t
-        f = log_L_I0 - math.log1p(el) + 2.5 * math.log(w_t2) + math.log(mean_h) - log_alpha
+        f = log_L_I0_el + 2.5 * math.log(w_t2) + math.log(mean_h)
         if not slope:
-            return f, None
+            return f, None, False
         # d mean_h/d theta = (h_t rho_t' - h_b rho_b' - mean_h (rho_t' - rho_b')) / width,
         # with rho_t' = x_b rho_b'; for narrow intervals this is a difference of nearly equal
         # numbers, so use mean_h' = h'(midpoint) (rho_t' + rho_b') / 2 there instead.
         numerator = x_b * h_t - h_b - mean_h * el
-        if numerator <= 1e-8 * (x_b * h_t + h_b):
+        exact = numerator > 1e-8 * (x_b * h_t + h_b)
+        if exact:
+            d_log_mean = (numerator / width) * (d_rho_b / mean_h)
+        else:
             mid, mid_c = 0.5 * (rho_b + rho_t), 0.5 * (rho_b_c + rho_t_c)
             d_log_mean = K.integrand_log_slope(mid, mid_c, kappa, law) * 0.5 * (1.0 + x_b) * d_rho_b
-        else:
-            d_log_mean = (numerator / width) * (d_rho_b / mean_h)
         df = 2.5 * kappa * x_b * d_rho_b / w_t2 + d_log_mean
-        return f, df
+        return f, df, exact
 
-    # starting point: uniform-shear estimate I = alpha / Lambda at mid-depth
-    I_guess = alpha / (Lambda * math.sqrt(1.0 + 0.5 * el))
-    rho_guess = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
+    # starting point: uniform-shear estimate I = alpha / Lambda at mid-depth, carried to the
+    # bottom plate along rho x = rho_b x_b + (el / kappa) y (x = P*, the friction is k1 / P*)
+    x_mid = 1.0 + 0.5 * el
+    I_guess = alpha / (Lambda * math.sqrt(x_mid))
+    rho_mid = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
+    rho_guess = max((rho_mid * x_mid - 0.5 * el / kappa) / x_b, 1e-3 * rho_mid)
     if law == "full":
         p0 = min(max(rho_guess * kappa * x_b / span, 1e-12), 1.0 - 1e-12)
         theta = math.log(p0 / (1.0 - p0))
@@ -239,7 +246,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     lo, hi = t_min, t_max
     checked_ends = False
     for _ in range(400):
-        f, df = residual(theta)
+        f, df, exact = residual(theta)
         if f == 0.0:
             break
         if f < 0.0:
@@ -247,7 +254,9 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         else:
             hi = theta
         step = f / df if df > 0.0 else math.inf
-        if abs(step) <= 1e-12 * max(1.0, abs(theta)):  # converged (even onto lo or hi)
+        # converged (even onto lo or hi): with the exact slope Newton is quadratic, so after a
+        # step below 1e-8 the error is ~1e-16; with the approximate slope wait for 1e-12
+        if abs(step) <= (1e-8 if exact else 1e-12) * max(1.0, abs(theta)):
             theta -= step
             break
         new = theta - step
@@ -266,6 +275,39 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         if hi - lo <= 4e-16 * max(1.0, abs(hi)):
             break
     return state(theta)[:3]
+
+
+def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, rheology):
+    """u*(y*) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
+
+    ``x`` is P*(y*), ``rho`` and ``rho_c`` the reduced friction and its complement (``rho_c``
+    None for the linear law). The difference H(rho) - H(rho_b) is used where it loses less
+    than a factor 1/WIDE of precision; H increases with y*, so the other entries are the first
+    ones, whose mean of h over [rho_b, rho] is integrated by :func:`_kernels.mean_integrand`.
+    """
+    kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
+    x_b = 1.0 + el
+    rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
+    H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath)
+    H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
+    scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha
+    n = y.size
+    wide = H > H_b / (1.0 - K.WIDE)
+    first_wide = int(wide.argmax()) if wide[-1] and math.isfinite(scale) and scale > 0.0 else n
+    u = H
+    u -= H_b
+    u *= scale
+    if first_wide > 1:  # more than y* = 0 alone
+        narrow = slice(0, first_wide)
+        b_c = rho_c[narrow] if law == "full" else np.ones(first_wide)
+        mean_h = K.mean_integrand(rho_b, rho_b_c, rho[narrow], b_c, kappa, law, K.ArrayMath)
+        mean_h *= y[narrow]
+        mean_h *= I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda
+        mean_h /= x[narrow]  # then / alpha (which may be tiny) last, as Eq. 13 is written
+        mean_h /= alpha * x_b
+        u[narrow] = mean_h
+    u[0] = 0.0
+    return u
 
 
 def _localized_grid(n, y_c):
@@ -417,30 +459,33 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         oms = v.unit_grid_complement(n)  # 1 - y
         x = oms * el
         x += 1.0
-        x_b = 1.0 + el
         w_t2 = 1.0 + kappa * rho_t
-        rho = y * ((w_t2 / kappa) * el / x_b)
+        rho = y * ((w_t2 / kappa) * el / (1.0 + el))
         rho /= x
         rho += rho_b
-        rho_c = oms * ((1.0 + kappa) * el / kappa)
-        rho_c += rho_t_c
-        rho_c /= x
-        rho_b_c = float(rho_c[0])
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho, rho_c, kappa, law, K.ArrayMath)
-        u = y * (I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda)
-        u *= mean_h  # then / alpha (which may be tiny) last, as Eq. 13 is written
-        u /= x
-        u /= alpha * x_b
+        if law == "full":
+            rho_c = oms * ((1.0 + kappa) * el / kappa)
+            rho_c += rho_t_c
+            rho_c /= x
+            I_arr = rho / rho_c
+            I_arr *= I0
+        else:  # 1 - rho plays no part in the linear law
+            rho_c = None
+            I_arr = rho * I0
+        u = _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, r)
         pressure = x
-        I_arr = I0 * K.reduced_inertia(rho, rho_c, law)
         depth = oms * Lambda
         k1 = mu_s * w_t2
         regime = "full"
 
     gamma_dot = np.sqrt(pressure)
     gamma_dot *= I_arr
-    gamma_dot *= Lambda  # then / alpha: Lambda / alpha alone may overflow
-    gamma_dot /= alpha
+    rate = Lambda / alpha
+    if 1e-300 < rate < 1e300:
+        gamma_dot *= rate
+    else:  # Lambda / alpha alone would overflow or lose digits: as the equation is written
+        gamma_dot *= Lambda
+        gamma_dot /= alpha
     mu = k1 / pressure
     phi = I_arr * -r.zeta
     phi += r.phi_max
