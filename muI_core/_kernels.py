@@ -86,22 +86,24 @@ def _log1pmx(z):
     return -z * z / (2.0 + z) + 2.0 * t * t2 * acc
 
 
-def _log1pmx_array(z):
-    """_log1pmx for an ndarray, with in-place updates (the same arithmetic, fewer temporaries)."""
-    d = z + 2.0
-    t = z / d
+def _log1pmx_array(z, scale=1.0):
+    """scale * _log1pmx(z) for an ndarray, in place: t (2 t^2 S(t^2) - z), S the tail series.
+
+    The same arithmetic as _log1pmx (z^2/(2+z) = t z) with the factor 2 and ``scale`` folded
+    into the coefficients.
+    """
+    t = z + 2.0
+    np.divide(z, t, out=t)
     t2 = t * t
-    acc = t2 * _ATANH_TAIL_2[-1]
-    acc += _ATANH_TAIL_2[-2]
+    acc = t2 * (scale * _ATANH_TAIL_2[-1])
+    acc += scale * _ATANH_TAIL_2[-2]
     for c in _ATANH_TAIL_2[-3::-1]:
         acc *= t2
-        acc += c
-    t *= t2
-    t *= acc
-    zz = z * z
-    zz /= d
-    t -= zz
-    return t
+        acc += scale * c
+    acc *= t2
+    acc -= z if scale == 1.0 else z * scale
+    acc *= t
+    return acc
 
 
 class ScalarMath:
@@ -182,8 +184,11 @@ def antiderivative_and_integrand(rho, rho_c, kappa, law):
 def _antiderivative_array(rho, rho_c, kappa, law):
     """antiderivative() for ndarrays: the same two forms, in place, constants folded.
 
-    Where ``rho`` increases along the array (a profile) the entries with z < _Z_SWITCH are
-    a prefix and each form works on a slice; otherwise on boolean masks.
+    With B = sqrt(1 + kappa) (``b`` of the module docstring) both forms are
+    H = (w-1)^2/w * F + G with F = 2 (2w+1) / (3 kappa B^2 w^2) and
+    G = (2/kappa) (w-1)^2 / (B^3 w (B-w)) + log1pmx(z) / B^5 (z < _Z_SWITCH) or
+    G = -2 (w-1) / (kappa B^4 w) + log1p(z) / B^5. Where ``rho`` increases along the array
+    (a profile), z does too and each form works in place on a slice; otherwise on masks.
     """
     t = rho * kappa
     w2 = t + 1.0
@@ -195,63 +200,49 @@ def _antiderivative_array(rho, rho_c, kappa, law):
         q /= w2
         q /= w
         return q
-    b = math.sqrt(1.0 + kappa)
+    b2 = 1.0 + kappa
+    b = math.sqrt(b2)
     wm1 = t
-    wm1 /= w + 1.0
+    wm1 /= w + 1.0  # w - 1 without cancellation
     bmw = rho_c * kappa
-    bmw /= w + b
+    bmw /= w + b  # b - w, from 1 - rho
     z = wm1 * (2.0 * b / (b + 1.0))
     z /= bmw
     small = z < _Z_SWITCH
     n_small = int(np.count_nonzero(small))
-    if n_small == 0:
-        return _inner_large(wm1, w, w2, z, kappa, b)
-    if n_small == z.size:
-        return _inner_small(wm1, w, w2, bmw, z, kappa, b)
-    out = np.empty_like(z)
-    if small[:n_small].all():  # increasing z: a prefix
-        s, g = slice(0, n_small), slice(n_small, None)
+    H = w * (4.0 / (3.0 * kappa * b2))  # F
+    H += 2.0 / (3.0 * kappa * b2)
+    H /= w2
+    if n_small == 0 or n_small == z.size:
+        parts = ((slice(None), n_small > 0),)
+    elif small[:n_small].all():  # a prefix
+        parts = ((slice(0, n_small), True), (slice(n_small, None), False))
     else:
-        s, g = small, ~small
-    out[s] = _inner_small(wm1[s], w[s], w2[s], bmw[s], z[s], kappa, b)
-    out[g] = _inner_large(wm1[g], w[g], w2[g], z[g], kappa, b)
-    return out
-
-
-def _cubic_part(wm1, w, w2, kappa, b2):
-    """(2/kappa) (2w+1) / (3 b^2 w^2): the cubic term of H divided by (w-1)^2/w."""
-    c = w * (4.0 / (3.0 * kappa * b2))
-    c += 2.0 / (3.0 * kappa * b2)
-    c /= w2
-    return c
-
-
-def _inner_small(wm1, w, w2, bmw, z, kappa, b):
-    """H for z < _Z_SWITCH: (2/kappa)[cubic + (w-1)^2/(b^3 w (b-w)) + kappa/(2 b^5) log1pmx(z)]."""
-    b2 = b * b
-    q = wm1 * wm1
-    q /= w
-    c = _cubic_part(wm1, w, w2, kappa, b2)
-    c += np.divide(2.0 / (kappa * b2 * b), bmw)
-    c *= q
-    lg = _log1pmx_array(z)
-    lg *= 1.0 / (b2 * b2 * b)
-    c += lg
-    return c
-
-
-def _inner_large(wm1, w, w2, z, kappa, b):
-    """H for z >= _Z_SWITCH: (2/kappa)[cubic - (w-1)/(b^4 w) + kappa/(2 b^5) log1p(z)]."""
-    b2 = b * b
-    c = _cubic_part(wm1, w, w2, kappa, b2)
-    c *= wm1
-    c -= 2.0 / (kappa * b2 * b2)
-    c *= wm1
-    c /= w
-    lg = np.log1p(z)
-    lg *= 1.0 / (b2 * b2 * b)
-    c += lg
-    return c
+        parts = ((small, True), (~small, False))
+    for part, is_small in parts:
+        if isinstance(part, slice):
+            H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
+        else:
+            H_p = H[part]
+            wm1_p, w_p, bmw_p, z_p = wm1[part], w[part], bmw[part], z[part]
+        if is_small:
+            H_p += np.divide(2.0 / (kappa * b2 * b), bmw_p)
+            q = wm1_p * wm1_p
+            q /= w_p
+            H_p *= q
+            H_p += _log1pmx_array(z_p, 1.0 / (b2 * b2 * b))
+        else:
+            r = wm1_p / w_p
+            H_p *= r
+            H_p *= wm1_p
+            r *= 2.0 / (kappa * b2 * b2)
+            H_p -= r
+            lg = np.log1p(z_p)
+            lg *= 1.0 / (b2 * b2 * b)
+            H_p += lg
+        if not isinstance(part, slice):
+            H[part] = H_p
+    return H
 
 
 #: Closed-form differences H(b) - H(a) are used when they lose at most a factor
@@ -269,7 +260,9 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
     that starts at the bottom of the flow. Equal limits give h(a).
     """
     if xp is ScalarMath:
-        width = b - a
+        # near rho = 1 the limits may round to the same float while their complements,
+        # carried separately, still differ: take the width from the complements there
+        width = a_c - b_c if law == "full" and b_c < 0.5 else b - a
         Hb = antiderivative(b, b_c, kappa, law, xp)
         if width * integrand(b, b_c, kappa, law, xp) > WIDE * Hb:
             return (Hb - antiderivative(a, a_c, kappa, law, xp)) / width
@@ -282,6 +275,9 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
     b = np.asarray(b, dtype=float)
     b_c = np.asarray(b_c, dtype=float)
     width = b - a
+    if law == "full":
+        near_one = b_c < 0.5
+        width[near_one] = a_c - b_c[near_one]
     Hb = antiderivative(b, b_c, kappa, law, xp)
     hb = integrand(b, b_c, kappa, law, xp)
     Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)

@@ -290,7 +290,7 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
     H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath)
     H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
-    scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha
+    scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
     wide = H > H_b / (1.0 - K.WIDE)
     first_wide = int(wide.argmax()) if wide[-1] and math.isfinite(scale) and scale > 0.0 else n
