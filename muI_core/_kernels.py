@@ -57,6 +57,7 @@ its distance to the poles of :math:`h` (at :math:`r=1` and :math:`r=-1/\kappa`).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -86,22 +87,43 @@ def _log1pmx(z):
     return -z * z / (2.0 + z) + 2.0 * t * t2 * acc
 
 
+def _operand(value: float) -> np.ndarray:
+    """A float as a 0-d array: numpy 2 handles a Python float operand as a 'weak' scalar,
+    which costs ~0.15 us more per ufunc call than a 0-d float64 array (the same IEEE result);
+    at profile sizes (~400 points) that is a third of the cost of an operation."""
+    out = np.array(value, dtype=float)
+    out.setflags(write=False)
+    return out
+
+
+_TWO = _operand(2.0)
+_ONE = _operand(1.0)
+_Z_SWITCH_ARRAY = _operand(_Z_SWITCH)
+
+
+@functools.lru_cache(maxsize=64)
+def _log1pmx_coefficients(scale: float) -> tuple:
+    """Horner coefficients of scale * 2 S(t^2), highest first, and ``scale``, as operands."""
+    return tuple(_operand(scale * c) for c in reversed(_ATANH_TAIL_2)), _operand(scale)
+
+
 def _log1pmx_array(z, scale=1.0):
     """scale * _log1pmx(z) for an ndarray, in place: t (2 t^2 S(t^2) - z), S the tail series.
 
     The same arithmetic as _log1pmx (z^2/(2+z) = t z) with the factor 2 and ``scale`` folded
     into the coefficients.
     """
-    t = z + 2.0
+    coefficients, scale_0d = _log1pmx_coefficients(scale)
+    t = z + _TWO
     np.divide(z, t, out=t)
     t2 = t * t
-    acc = t2 * (scale * _ATANH_TAIL_2[-1])
-    acc += scale * _ATANH_TAIL_2[-2]
-    for c in _ATANH_TAIL_2[-3::-1]:
+    acc = t2 * coefficients[0]
+    acc += coefficients[1]
+    for c in coefficients[2:]:
         acc *= t2
-        acc += scale * c
+        acc += c
     acc *= t2
-    acc -= z if scale == 1.0 else z * scale
+    acc -= z if scale == 1.0 else z * scale_0d
     acc *= t
     return acc
 
@@ -181,6 +203,19 @@ def antiderivative_and_integrand(rho, rho_c, kappa, law):
     return (2.0 / kappa) * inner, rho / rho_c / w5
 
 
+@functools.lru_cache(maxsize=64)
+def _full_law_constants(kappa: float):
+    """The constants of _antiderivative_array for one kappa, as 0-d array operands."""
+    b2 = 1.0 + kappa
+    b = math.sqrt(b2)
+    values = (kappa, b, 2.0 * b / (b + 1.0), 4.0 / (3.0 * kappa * b2), 2.0 / (3.0 * kappa * b2),
+              2.0 / (kappa * b2 * b), 2.0 / (kappa * b2 * b2))
+    return tuple(_operand(c) for c in values) + (1.0 / (b2 * b2 * b),)
+
+
+_FOUR_THIRDS, _TWO_THIRDS = _operand(4.0 / 3.0), _operand(2.0 / 3.0)
+
+
 def _antiderivative_array(rho, rho_c, kappa, law):
     """antiderivative() for ndarrays: the same two forms, in place, constants folded.
 
@@ -190,28 +225,32 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     G = -2 (w-1) / (kappa B^4 w) + log1p(z) / B^5. Where ``rho`` increases along the array
     (a profile), z does too and each form works in place on a slice; otherwise on masks.
     """
-    t = rho * kappa
-    w2 = t + 1.0
-    w = np.sqrt(w2)
+    if np.ndim(rho) == 0:
+        rho_c = 1.0 if rho_c is None else float(rho_c)
+        return np.float64(antiderivative_and_integrand(float(rho), rho_c, kappa, law)[0])
     if law == "linear":
-        q = rho / (w + 1.0)  # (w - 1) / kappa; no overflow for huge rho
+        t = rho * kappa
+        w2 = t + _ONE
+        w = np.sqrt(w2)
+        q = rho / (w + _ONE)  # (w - 1) / kappa; no overflow for huge rho
         q *= q
-        q *= w * (4.0 / 3.0) + (2.0 / 3.0)
+        q *= w * _FOUR_THIRDS + _TWO_THIRDS
         q /= w2
         q /= w
         return q
-    b2 = 1.0 + kappa
-    b = math.sqrt(b2)
-    wm1 = t
-    wm1 /= w + 1.0  # w - 1 without cancellation
-    bmw = rho_c * kappa
+    kappa_0d, b, z_factor, f1, f0, c_small, c_large, c_log = _full_law_constants(kappa)
+    wm1 = rho * kappa_0d
+    w2 = wm1 + _ONE
+    w = np.sqrt(w2)
+    wm1 /= w + _ONE  # w - 1 without cancellation
+    bmw = rho_c * kappa_0d
     bmw /= w + b  # b - w, from 1 - rho
-    z = wm1 * (2.0 * b / (b + 1.0))
+    z = wm1 * z_factor
     z /= bmw
-    small = z < _Z_SWITCH
+    small = z < _Z_SWITCH_ARRAY
     n_small = int(np.count_nonzero(small))
-    H = w * (4.0 / (3.0 * kappa * b2))  # F
-    H += 2.0 / (3.0 * kappa * b2)
+    H = w * f1  # F
+    H += f0
     H /= w2
     if n_small == 0 or n_small == z.size:
         parts = ((slice(None), n_small > 0),)
@@ -220,35 +259,33 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     else:
         parts = ((small, True), (~small, False))
     for part, is_small in parts:
-        if isinstance(part, slice):
-            H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
-        else:
-            H_p = H[part]
-            wm1_p, w_p, bmw_p, z_p = wm1[part], w[part], bmw[part], z[part]
+        H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
         if is_small:
-            H_p += np.divide(2.0 / (kappa * b2 * b), bmw_p)
+            H_p += np.divide(c_small, bmw_p)
             q = wm1_p * wm1_p
             q /= w_p
             H_p *= q
-            H_p += _log1pmx_array(z_p, 1.0 / (b2 * b2 * b))
+            H_p += _log1pmx_array(z_p, c_log)
         else:
             r = wm1_p / w_p
             H_p *= r
             H_p *= wm1_p
-            r *= 2.0 / (kappa * b2 * b2)
+            r *= c_large
             H_p -= r
             lg = np.log1p(z_p)
-            lg *= 1.0 / (b2 * b2 * b)
+            lg *= _log1pmx_coefficients(c_log)[1]
             H_p += lg
-        if not isinstance(part, slice):
+        if not isinstance(part, slice):  # a mask gave copies
             H[part] = H_p
     return H
 
 
 #: Closed-form differences H(b) - H(a) are used when they lose at most a factor
-#: 1/WIDE of precision, i.e. when (b - a) h(b) >= WIDE H(b); narrower intervals
-#: are integrated by Gauss-Legendre, whose 12 nodes are then exact to rounding
-#: because such an interval is much shorter than its distance to the poles of h.
+#: 1/WIDE of precision, i.e. when H(b) - H(a) > WIDE H(b); narrower intervals are
+#: integrated by Gauss-Legendre, whose 12 nodes are then exact to rounding because such
+#: an interval is at most about as long as its distance to the poles of h (at r = 1 and
+#: r = -1/kappa). The test is on H itself, not on (b - a) h(b): h decreases at large rho
+#: under the linear law, where that estimate called wide intervals narrow.
 WIDE = 1e-3
 
 
@@ -264,8 +301,11 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
         # carried separately, still differ: take the width from the complements there
         width = a_c - b_c if law == "full" and b_c < 0.5 else b - a
         Hb = antiderivative(b, b_c, kappa, law, xp)
-        if width * integrand(b, b_c, kappa, law, xp) > WIDE * Hb:
-            return (Hb - antiderivative(a, a_c, kappa, law, xp)) / width
+        diff = Hb - antiderivative(a, a_c, kappa, law, xp)
+        if diff > WIDE * Hb and width > 0.0:
+            return diff / width
+        if width == 0.0:
+            return integrand(b, b_c, kappa, law, xp)
         return math.fsum(
             wt * integrand(a + width * x, a_c - width * x, kappa, law, xp)
             for x, wt in _GL_PAIRS
@@ -279,15 +319,16 @@ def mean_integrand(a, a_c, b, b_c, kappa, law, xp):
         near_one = b_c < 0.5
         width[near_one] = a_c - b_c[near_one]
     Hb = antiderivative(b, b_c, kappa, law, xp)
-    hb = integrand(b, b_c, kappa, law, xp)
-    Ha = antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
-    narrow_mask = width * hb <= WIDE * Hb  # includes every width == 0
+    diff = Hb - antiderivative(float(a), float(a_c), kappa, law, ScalarMath)
+    narrow_mask = (diff <= WIDE * Hb) | (width <= 0.0)
     out = np.empty_like(width)
-    np.divide(Hb - Ha, width, out=out, where=~narrow_mask)
+    np.divide(diff, width, out=out, where=~narrow_mask)
     narrow = np.flatnonzero(narrow_mask)
     if narrow.size:
         w = width[narrow]
-        out[narrow[w == 0.0]] = hb[narrow[w == 0.0]]  # equal limits: h itself
+        point = narrow[w <= 0.0]
+        if point.size:  # equal limits: h itself
+            out[point] = integrand(b[point], b_c[point], kappa, law, xp)
         narrow, w = narrow[w > 0.0], w[w > 0.0]
         if narrow.size:
             r = a + w[:, None] * GL_NODES

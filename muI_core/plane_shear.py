@@ -162,6 +162,52 @@ class PlaneShearResult(FlowResult):
                 f"Lambda_critical={self.Lambda_critical:.6g}, n={self.y.size})")
 
 
+#: 3-point Gauss-Legendre on [0, 1]: nodes and weights (times 18).
+_GAUSS = ((0.5 - 0.5 * math.sqrt(0.6), 5.0), (0.5, 8.0), (0.5 + 0.5 * math.sqrt(0.6), 5.0))
+
+
+def _gauss_start(Lambda, alpha, el, kappa, I0, law):
+    """Starting rho_b for _full_gap_state: u*(1) = 1 with Gauss quadrature in y* (no H).
+
+    u*(1) = (Lambda/alpha) int_0^1 I sqrt(P*) dy*, with the reduced friction along
+    rho P* = rho_b (1 + el) + (el/kappa) y*. Starts from the uniform-shear estimate
+    I = alpha/Lambda at mid-depth, then two Newton steps on ln rho_b with 3-point Gauss in y*.
+    Typically within 1e-8 of the root, so that one exact Newton step ends the solve (near the
+    critical height, rho_b -> 0, within a few per cent).
+    """
+    x_b = 1.0 + el
+    x_mid = 1.0 + 0.5 * el
+    I_guess = alpha / (Lambda * math.sqrt(x_mid))
+    rho_mid = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
+    rho_b = max((rho_mid * x_mid - 0.5 * el / kappa) / x_b, 1e-3 * rho_mid)
+    if not rho_b > 0.0 or not math.isfinite(rho_b):
+        return rho_mid
+    target = 18.0 * alpha / (Lambda * I0)
+    c = el / kappa
+    nodes = []
+    for y, weight in _GAUSS:
+        x = 1.0 + el * (1.0 - y)
+        nodes.append((x, c * y, weight * math.sqrt(x), weight * x_b / (x * math.sqrt(x))))
+    for _ in range(2):
+        g = dg = 0.0
+        for x, c_y, w_g, w_dg in nodes:
+            rho = (rho_b * x_b + c_y) / x
+            if law == "full":
+                if rho >= 1.0:
+                    return rho_b
+                rho_c = 1.0 - rho
+                g += w_g * rho / rho_c
+                dg += w_dg / (rho_c * rho_c)
+            else:
+                g += w_g * rho
+                dg += w_dg
+        step = (g - target) / (dg * rho_b)
+        if not math.isfinite(step):
+            return rho_b
+        rho_b *= math.exp(-min(max(step, -2.0), 2.0))
+    return rho_b
+
+
 def _full_gap_state(Lambda, alpha, epsilon, rheology):
     """Solve u*(1) = 1 with u*(0) = 0 for the reduced friction at both plates.
 
@@ -203,12 +249,11 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         width = el * (1.0 + kappa * rho_b) / kappa  # rho_t - rho_b
         H_t, h_t = K.antiderivative_and_integrand(rho_t, rho_t_c, kappa, law)
-        if width * h_t > K.WIDE * H_t:  # the closed-form difference loses < 1/WIDE
-            H_b, h_b = K.antiderivative_and_integrand(rho_b, rho_b_c, kappa, law)
+        H_b, h_b = K.antiderivative_and_integrand(rho_b, rho_b_c, kappa, law)
+        if H_t - H_b > K.WIDE * H_t and width > 0.0:  # the difference loses < 1/WIDE
             mean_h = (H_t - H_b) / width
         else:
             mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
-            h_b = K.integrand(rho_b, rho_b_c, kappa, law, xp)
         w_t2 = 1.0 + kappa * rho_t
         f = log_L_I0_el + 2.5 * math.log(w_t2) + math.log(mean_h)
         if not slope:
@@ -226,12 +271,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         df = 2.5 * kappa * x_b * d_rho_b / w_t2 + d_log_mean
         return f, df, exact
 
-    # starting point: uniform-shear estimate I = alpha / Lambda at mid-depth, carried to the
-    # bottom plate along rho x = rho_b x_b + (el / kappa) y (x = P*, the friction is k1 / P*)
-    x_mid = 1.0 + 0.5 * el
-    I_guess = alpha / (Lambda * math.sqrt(x_mid))
-    rho_mid = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
-    rho_guess = max((rho_mid * x_mid - 0.5 * el / kappa) / x_b, 1e-3 * rho_mid)
+    rho_guess = _gauss_start(Lambda, alpha, el, kappa, I0, law)
     if law == "full":
         p0 = min(max(rho_guess * kappa * x_b / span, 1e-12), 1.0 - 1e-12)
         theta = math.log(p0 / (1.0 - p0))
