@@ -90,12 +90,11 @@ def _unpack(theta, law, xp):
         if xp is K.ScalarMath:
             rho = 1.0 / (1.0 + math.exp(-theta))
             rho_c = 1.0 / (1.0 + math.exp(theta))
-        else:  # expit(theta), expit(-theta) from one exponential
-            t = np.exp(-np.abs(theta))
-            inv = 1.0 / (1.0 + t)
-            t *= inv
-            positive = theta >= 0.0
-            rho, rho_c = np.where(positive, inv, t), np.where(positive, t, inv)
+        else:  # expit(theta), expit(-theta) from one exponential, finite on the bracket
+            rho_c = np.exp(-theta)  # [_THETA_MIN, _THETA_MAX]: e**340 ~ 1e147 at most
+            rho = rho_c + 1.0
+            np.divide(1.0, rho, out=rho)
+            rho_c *= rho
         return rho, rho_c, rho * rho_c
     rho = xp.exp(theta)
     return rho, 1.0 + 0.0 * rho, rho
@@ -186,7 +185,7 @@ def critical_layer(alpha: float, epsilon: float, rheology: Rheology):
 
 
 def _newton_array(theta, log_x, kappa, I0, law):
-    """Safeguarded Newton on every entry of theta (returned); bisection fallback.
+    """Safeguarded Newton on every entry of theta; bisection fallback. Returns theta, rho, 1-rho.
 
     The residual is increasing in theta, so each iterate that is not inside
     the running bracket [lo, hi] is replaced by the bisection point. An entry
@@ -196,13 +195,21 @@ def _newton_array(theta, log_x, kappa, I0, law):
     # First pass on the whole array, without the bracket bookkeeping: from the table's start
     # nearly every entry is done here. Since g is increasing, a step inside the initial
     # bracket also lies inside the running one.
-    g, dg, _, _ = _residual(theta, log_x, kappa, I0, law, K.ArrayMath)
+    g, dg, rho, rho_c = _residual(theta, log_x, kappa, I0, law, K.ArrayMath)
     step = g / dg
     new = theta - step
-    done = (np.abs(step) <= 1e-9 * np.maximum(1.0, np.abs(theta))) & (new >= _THETA_MIN) & (
+    size = np.abs(step)
+    done = (size <= 1e-9 * np.maximum(1.0, np.abs(theta))) & (new >= _THETA_MIN) & (
         new <= _theta_max(law))
     if done.all():
-        return new
+        if size.max() <= 1e-8:  # rho(new) to first order in the step: the next term is below
+            # rounding, as |rho''| <= |rho'| for both maps (expit and exp)
+            d_rho = step * rho
+            if law == "full":
+                d_rho *= rho_c
+                return new, rho - d_rho, rho_c + d_rho
+            return new, rho - d_rho, rho_c
+        return (new, *_unpack(new, law, K.ArrayMath)[:2])
     theta = np.where(done, new, theta)
     lo = np.full(theta.shape, _THETA_MIN)
     hi = np.full(theta.shape, _theta_max(law))
@@ -223,7 +230,7 @@ def _newton_array(theta, log_x, kappa, I0, law):
         active = active[~done]
         if active.size == 0:
             break
-    return theta
+    return (theta, *_unpack(theta, law, K.ArrayMath)[:2])
 
 
 @functools.lru_cache(maxsize=32)
@@ -242,7 +249,7 @@ def _theta_spline(rheology: Rheology):
         return None, math.inf, -math.inf, (), ()
     theta = np.clip(_initial_theta(np.exp(log_x), kappa, I0, law, K.ArrayMath),
                     _THETA_MIN, _theta_max(law))
-    theta = _newton_array(theta, log_x, kappa, I0, law)
+    theta = _newton_array(theta, log_x, kappa, I0, law)[0]
     _, dg, _, _ = _residual(theta, log_x, kappa, I0, law, K.ArrayMath)
     slope = 1.0 / dg
     spline = CubicHermiteSpline(log_x, theta, slope, extrapolate=False)
@@ -280,8 +287,7 @@ def _top_reduced_friction_array(x: np.ndarray, rheology: Rheology):
                                  _THETA_MIN, _theta_max(law))
         if np.any(inside):
             theta[inside] = spline(log_x[inside])
-    theta = _newton_array(theta, log_x, kappa, I0, law)
-    rho, rho_c, _ = _unpack(theta, law, K.ArrayMath)
+    theta, rho, rho_c = _newton_array(theta, log_x, kappa, I0, law)
     tiny = x < _tiny_x(rheology)
     if np.any(tiny):  # asymptote; the caller forms Lambda_critical itself where x underflows
         rho[tiny] = np.sqrt(2.0 * (x[tiny] / (I0 * kappa)))
