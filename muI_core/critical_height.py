@@ -256,9 +256,23 @@ def _theta_spline(rheology: Rheology):
     return spline, float(log_x[0]), float(log_x[-1]), theta.tolist(), (_TABLE_STEP * slope).tolist()
 
 
+#: The table last looked up, by identity: hashing a Rheology (six fields) for the
+#: lru_cache costs about as much as the Hermite evaluation itself.
+_LAST_TABLE: tuple = (None, None)
+
+
+def _table(rheology: Rheology):
+    global _LAST_TABLE
+    last_rheology, table = _LAST_TABLE
+    if last_rheology is not rheology:
+        table = _theta_spline(rheology)
+        _LAST_TABLE = (rheology, table)
+    return table
+
+
 def _table_start(log_x: float, rheology: Rheology):
     """theta* from the table at one point (pure Python cubic Hermite), or None outside it."""
-    _, first, last, theta, slope = _theta_spline(rheology)
+    _, first, last, theta, slope = _table(rheology)
     if not first <= log_x < last:
         return None
     t = (log_x - first) / _TABLE_STEP

@@ -332,8 +332,13 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
     scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
-    wide = H > H_b / (1.0 - K.WIDE)
-    first_wide = int(wide.argmax()) if wide[-1] and math.isfinite(scale) and scale > 0.0 else n
+    if not (math.isfinite(scale) and scale > 0.0):
+        first_wide = n
+    elif H[1] * (1.0 - K.WIDE) > H_b:  # then so are all the later entries
+        first_wide = 1
+    else:
+        wide = H > H_b / (1.0 - K.WIDE)
+        first_wide = int(wide.argmax()) if wide[-1] else n
     u = H
     u -= H_b
     u *= scale

@@ -208,6 +208,42 @@ def test_corners_default_grid(law, Lam, alpha, eps):
     check_against_reference(res, r, rheology)
 
 
+#: Whole-gap flows where the integrand h of Eq. 13 decreases over the gap (linear law, I/I0 of
+#: order 1e4-1e6): the mean of h over [rho_b, rho_t] was once taken from 12-point Gauss on
+#: the whole interval there, k1 off by 3.7e-4 and 8e-4 (found by comparing against the
+#: reference over random parameters). (Lambda, alpha, epsilon, mu_s, mu_2, I0).
+DECREASING_H = [
+    (0.17092223100683973, 209.50926913150653, 167.59459127626198,
+     0.3809619783434008, 1.864899072923056, 0.014939049549810082),
+    (0.07883900703746806, 811.3406319887616, 304.53269813879587,
+     0.011242201788174658, 0.3922448292647541, 0.19866379931405703),
+]
+
+
+@pytest.mark.parametrize(("Lam", "alpha", "eps", "mu_s", "mu_2", "I0"), DECREASING_H)
+def test_linear_law_decreasing_integrand(Lam, alpha, eps, mu_s, mu_2, I0):
+    rheology = _rheology("linear", mu_s, mu_2, I0)
+    r = ref.solve_plane_shear(Lam, alpha, eps, ref.rheo_of(rheology))
+    res = run_core(Lam, alpha, eps, rheology, 41, r)
+    assert res is not None
+    check_against_reference(res, r, rheology)
+
+
+@pytest.mark.parametrize(("Lam", "alpha", "eps"), [
+    (2.6639185048725768e-58, 11.914803163579808, 1.1234782838601367),
+    (3.252590120301567e-77, 0.056018556037937074, 12.652641735749317),
+])
+def test_whole_gap_near_mu_2_in_a_tiny_gap(Lam, alpha, eps):
+    """Lambda << 1 with the friction within ~1e-50 of mu_2: I/I0 spans ~50 decades across the
+    gap, which the plates' reduced frictions (both 1.0 as floats) carry only through their
+    complements; the profile must still follow the reference (these were refused once)."""
+    rheology = _rheology("full")
+    r = ref.solve_plane_shear(Lam, alpha, eps, ref.rheo_of(rheology))
+    res = run_core(Lam, alpha, eps, rheology, 17, r)
+    assert res is not None
+    check_against_reference(res, r, rheology)
+
+
 # ---------------------------------------------------------------------------------------------
 # limits and special cases
 # ---------------------------------------------------------------------------------------------
