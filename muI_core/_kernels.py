@@ -78,13 +78,15 @@ _ATANH_TAIL_2 = tuple(2.0 * c for c in _ATANH_TAIL)  # with the factor 2 folded 
 
 
 def _log1pmx(z):
-    """log(1 + z) - z for 0 <= z <= 0.1, accurate to rounding (scalar or array)."""
-    t = z / (2.0 + z)
+    """log(1 + z) - z for 0 <= z <= 0.1, accurate to rounding: t (2 t^2 S(t^2) - z) with
+    t = z/(2+z), S the tail series (z^2/(2+z) = t z). Floats; _log1pmx_array is the same
+    arithmetic on arrays."""
+    t = z / (z + 2.0)
     t2 = t * t
-    acc = 0.0 * t
-    for c in reversed(_ATANH_TAIL):
+    acc = t2 * _ATANH_TAIL_2[-1] + _ATANH_TAIL_2[-2]
+    for c in _ATANH_TAIL_2[-3::-1]:
         acc = acc * t2 + c
-    return -z * z / (2.0 + z) + 2.0 * t * t2 * acc
+    return (acc * t2 - z) * t
 
 
 def _operand(value: float) -> np.ndarray:
@@ -114,8 +116,7 @@ def _log1pmx_array(z, scale=1.0):
     into the coefficients.
     """
     coefficients, scale_0d = _log1pmx_coefficients(scale)
-    t = z + _TWO
-    np.divide(z, t, out=t)
+    t = z / (z + _TWO)
     t2 = t * t
     acc = t2 * coefficients[0]
     acc += coefficients[1]

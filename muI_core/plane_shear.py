@@ -340,8 +340,9 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
         wide = H > H_b / (1.0 - K.WIDE)
         first_wide = int(wide.argmax()) if wide[-1] else n
     u = H
-    u -= H_b
-    u *= scale
+    if first_wide < n:
+        u -= H_b
+        u *= scale
     if first_wide > 1:  # more than y* = 0 alone
         narrow = slice(0, first_wide)
         b_c = rho_c[narrow] if law == "full" else np.ones(first_wide)
@@ -480,9 +481,12 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         np.multiply(oms, Lambda_critical, out=depth[layer])
         rho = s * rho_t
         rho /= x
-        rho_c = oms * ((1.0 + kappa) * rho_t)
-        rho_c += rho_t_c
-        rho_c /= x
+        if law == "full":
+            rho_c = oms * ((1.0 + kappa) * rho_t)
+            rho_c += rho_t_c
+            rho_c /= x
+        else:  # 1 - rho plays no part in the linear law
+            rho_c = None
         x_c = 1.0 + a_t
         if rho_t < _SMALL_RHO:
             np.divide(s, x, out=u[layer])
