@@ -170,41 +170,44 @@ def _gauss_start(Lambda, alpha, el, kappa, I0, law):
     """Starting rho_b for _full_gap_state: u*(1) = 1 with Gauss quadrature in y* (no H).
 
     u*(1) = (Lambda/alpha) int_0^1 I sqrt(P*) dy*, with the reduced friction along
-    rho P* = rho_b (1 + el) + (el/kappa) y*. Starts from the uniform-shear estimate
-    I = alpha/Lambda at mid-depth, then two Newton steps on ln rho_b with 3-point Gauss in y*.
-    Typically within 1e-8 of the root, so that one exact Newton step ends the solve (near the
-    critical height, rho_b -> 0, within a few per cent).
+    rho P* = rho_b (1 + el) + (el/kappa) y*. With 3-point Gauss in y* this is linear in rho_b
+    for the linear law (solved directly) and increasing and convex for the full law, where
+    Newton from the uniform-shear estimate (I = alpha/Lambda at mid-depth) converges
+    monotonically after its first step. Typically within 1e-11 of the root, so that one exact
+    Newton step ends the solve (near the critical height, rho_b -> 0, within ~1e-5).
     """
     x_b = 1.0 + el
+    c = el / kappa
+    (y1, w1), (y2, w2), (y3, w3) = _GAUSS
+    x1, x2, x3 = 1.0 + el * (1.0 - y1), 1.0 + el * (1.0 - y2), 1.0 + el * (1.0 - y3)
+    s1, s2, s3 = w1 * math.sqrt(x1), w2 * math.sqrt(x2), w3 * math.sqrt(x3)
+    a1, a2, a3 = x_b / x1, x_b / x2, x_b / x3  # rho_i = rho_b a_i + d_i at the nodes
+    d1, d2, d3 = c * y1 / x1, c * y2 / x2, c * y3 / x3
+    target = 18.0 * alpha / (Lambda * I0)  # the weights sum to 18
     x_mid = 1.0 + 0.5 * el
     I_guess = alpha / (Lambda * math.sqrt(x_mid))
-    rho_mid = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
+    if law == "linear":
+        rho_b = (target - (s1 * d1 + s2 * d2 + s3 * d3)) / (s1 * a1 + s2 * a2 + s3 * a3)
+        return rho_b if rho_b > 0.0 else I_guess / I0
+    rho_mid = I_guess / (I0 + I_guess)
     rho_b = max((rho_mid * x_mid - 0.5 * el / kappa) / x_b, 1e-3 * rho_mid)
-    if not rho_b > 0.0 or not math.isfinite(rho_b):
+    pole = (1.0 - d3) / a3  # rho_b at which the top node reaches rho = 1
+    if not 0.0 < rho_b < pole:
         return rho_mid
-    target = 18.0 * alpha / (Lambda * I0)
-    c = el / kappa
-    nodes = []
-    for y, weight in _GAUSS:
-        x = 1.0 + el * (1.0 - y)
-        nodes.append((x, c * y, weight * math.sqrt(x), weight * x_b / (x * math.sqrt(x))))
-    for _ in range(2):
-        g = dg = 0.0
-        for x, c_y, w_g, w_dg in nodes:
-            rho = (rho_b * x_b + c_y) / x
-            if law == "full":
-                if rho >= 1.0:
-                    return rho_b
-                rho_c = 1.0 - rho
-                g += w_g * rho / rho_c
-                dg += w_dg / (rho_c * rho_c)
-            else:
-                g += w_g * rho
-                dg += w_dg
-        step = (g - target) / (dg * rho_b)
-        if not math.isfinite(step):
+    for _ in range(8):
+        q1, q2, q3 = 1.0 - (rho_b * a1 + d1), 1.0 - (rho_b * a2 + d2), 1.0 - (rho_b * a3 + d3)
+        g = s1 * (1.0 - q1) / q1 + s2 * (1.0 - q2) / q2 + s3 * (1.0 - q3) / q3
+        dg = s1 * a1 / (q1 * q1) + s2 * a2 / (q2 * q2) + s3 * a3 / (q3 * q3)
+        new = rho_b - (g - target) / dg
+        if not math.isfinite(new):
             return rho_b
-        rho_b *= math.exp(-min(max(step, -2.0), 2.0))
+        if new <= 0.0:
+            new = 0.1 * rho_b
+        elif new >= pole:  # the top node would reach rho = 1
+            new = 0.5 * (rho_b + pole)
+        if abs(new - rho_b) <= 1e-12 * rho_b:
+            return new
+        rho_b = new
     return rho_b
 
 
