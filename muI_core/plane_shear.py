@@ -223,7 +223,8 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     ends keep full relative precision; for the linear law rho_b = exp(theta).
     The residual ln(alpha_needed(theta)/alpha) is increasing in theta; Newton's
     method with its exact slope is safeguarded by bisection inside a running
-    bracket, so it always converges (typically in 3-5 evaluations).
+    bracket, so it always converges; from the start of _gauss_start typically in one or two
+    evaluations.
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     el = epsilon * Lambda
@@ -413,7 +414,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
     The velocity is the closed form Eq. (13), evaluated without cancellation
     (:mod:`muI_core._kernels`). The uniform stress :math:`k_1` comes from the
     boundary conditions (Sect. 4.2): :math:`u^*(0)=0, u^*(1)=1` when
-    :math:`\Lambda \le \Lambda_{critical}`, solved by Brent's method on a
+    :math:`\Lambda \le \Lambda_{critical}`, solved by safeguarded Newton on a
     monotone re-parametrisation of :math:`k_1 \in (\mu_s P^*(0), \mu_2)` (the
     paper uses Newton's method started at :math:`\mu_2 - 10^{-4}`, which needs
     a good start); otherwise :math:`\tau/P = \mu_s` and :math:`u^*=0` at
