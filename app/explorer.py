@@ -41,9 +41,10 @@ from app.presentation import Presentation  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
+from app.updates import set_changed  # noqa: E402
 from app.url import bind_url  # noqa: E402
 from app.views import VIEWS  # noqa: E402
-from app.widgets import ParameterInput, ParameterSlider, bind_choice  # noqa: E402
+from app.widgets import HTMLText, ParameterInput, ParameterSlider, bind_choice  # noqa: E402
 
 __all__ = ["Explorer", "sync_with_url", "create_app"]
 
@@ -92,8 +93,13 @@ class Explorer(pn.viewable.Viewer):
 
     # ----------------------------------------------------------------- widgets
     def _commit(self, owner: param.Parameterized, name: str, value: object) -> str:
-        """Every user edit: one all-or-nothing change of the state (the widgets' commit)."""
-        return self.state.commit((owner, name, value))
+        """Every user edit: one all-or-nothing change of the state (the widgets' commit).
+
+        The document is held meanwhile: every model the change touches (plots, status,
+        number boxes, the URL) goes to the browser in one message.
+        """
+        with pn.io.hold():
+            return self.state.commit((owner, name, value))
 
     def _choice(self, widget_class, owner: param.Parameterized, name: str, label: str,
                 **kwargs) -> pn.widgets.Widget:
@@ -176,21 +182,25 @@ class Explorer(pn.viewable.Viewer):
         # innerHTML in the browser (a Bokeh Div re-lays out the page, ~15 ms).
         # Height reserved for four lines: the plots and the map below do not move when
         # the status rewraps (a fifth line, e.g. SI + three warnings, still grows it).
-        self.status = pn.pane.HTML("", disable_math=True, sizing_mode="stretch_width",
-                                   css_classes=["regime-status"], margin=(5, 10),
-                                   styles={"font-size": "14px", "line-height": "1.45",
-                                           "min-height": f"{4 * 1.45}em"})
+        self.status = HTMLText("", disable_math=True, sizing_mode="stretch_width",
+                               css_classes=["regime-status"], margin=(5, 10),
+                               styles={"font-size": "14px", "line-height": "1.45",
+                                       "min-height": f"{4 * 1.45}em"})
         self.profile_pane = figure_grid(self.profiles.figures, ["profile-figures"])
         # One pane per extra view; only the current configuration's are visible (and drawn).
-        self.view_panes = {
-            name: pn.Column(pn.pane.Markdown(f"### {view.title}", margin=(0, 10)),
-                            *([pn.pane.Markdown(view.note, margin=(0, 10),
-                                                styles={"font-size": "13px"})]
-                              if view.note else []),
-                            figure_grid(view.figures),
-                            sizing_mode="stretch_width", css_classes=[f"{name}-view"],
-                            visible=False)
+        # A pane gets its contents when first shown (_render): the views of the other
+        # configurations (~240 Bokeh models) stay out of the page until then, which makes
+        # the page lighter to load and every message cheaper (Bokeh indexes each model).
+        self._view_contents = {
+            name: [pn.pane.Markdown(f"### {view.title}", margin=(0, 10)),
+                   *([pn.pane.Markdown(view.note, margin=(0, 10), styles={"font-size": "13px"})]
+                     if view.note else []),
+                   figure_grid(view.figures)]
             for name, view in self.views.items()}
+        self.view_panes = {
+            name: pn.Column(sizing_mode="stretch_width", css_classes=[f"{name}-view"],
+                            visible=False)
+            for name in self.views}
         self.equations = pn.Card(pn.pane.Markdown(EQUATIONS_MARKDOWN),
                                  title="Equations and the meaning of each number",
                                  collapsed=True, sizing_mode="stretch_width",
@@ -201,7 +211,7 @@ class Explorer(pn.viewable.Viewer):
         self.presentation = Presentation(  # its ?present=1 is read by sync_with_url
             self.sidebar, self._figures,
             [self.status, self.lessons.text, self.lessons.answer, self.lessons.position,
-             *(pane.objects[0] for pane in self.view_panes.values())])  # the views' titles
+             *(contents[0] for contents in self._view_contents.values())])  # the views' titles
         self.main = pn.Column(self.history_slot, self.presentation, self.lessons,
                               self.url_alert, self.message, self.status, self.profile_pane,
                               self.nonlocal_panel.pane, *self.view_panes.values(),
@@ -269,9 +279,9 @@ class Explorer(pn.viewable.Viewer):
             slider.disabled = si_mode and name not in si_names
             if name in numbers and (view.window is None or view.window.number != name):
                 slider.label = _slider_label(numbers[name])
-        self.si_card.visible = si_mode
+        set_changed(self.si_card, visible=si_mode)
         for name, box in self.si_inputs.items():
-            box.input.visible = name in si_names
+            set_changed(box.input, visible=name in si_names)
         # Profiles (kept on the last valid state when there is no solution).
         if sol.profile is not None:
             self.profiles.update(sol, entry, view, rheology)
@@ -282,22 +292,24 @@ class Explorer(pn.viewable.Viewer):
             self.solution = None
             self.status.object = "<b>No profile to show</b> (see the message above)."
         self.nonlocal_panel.show(sol, entry)
-        self.download.filename = f"muI_{key}_profiles.csv"
+        set_changed(self.download, filename=f"muI_{key}_profiles.csv")
         # Messages.
         messages = [s.refusal] if s.refusal else []
         messages += [sol.message] if sol.message else []
-        self.message.param.update(
-            object=markup.paragraphs(messages), visible=bool(messages),
+        set_changed(
+            self.message, object=markup.paragraphs(messages), visible=bool(messages),
             styles=markup.banner_styles(sol.severity if sol.message else "danger"))
-        self.url_alert.param.update(object=markup.paragraphs(self.url_messages),
-                                    visible=bool(self.url_messages))
+        set_changed(self.url_alert, object=markup.paragraphs(self.url_messages),
+                    visible=bool(self.url_messages))
         if si_mode:
-            self.si_numbers.object = markup.paragraphs([", ".join(
-                f"{q.symbol} = {getattr(s.numbers, q.name):.4g}" for q in entry.numbers)])
+            set_changed(self.si_numbers, object=markup.paragraphs([", ".join(
+                f"{q.symbol} = {getattr(s.numbers, q.name):.4g}" for q in entry.numbers)]))
         # Extra views: only the current configuration's are visible and redrawn.
         current = {cls.name for cls in view.extra_views}
         for name, pane in self.view_panes.items():
-            pane.visible = name in current
+            if name in current and not pane.objects:
+                pane.objects = self._view_contents[name]
+            set_changed(pane, visible=name in current)
         if rheology is None:
             return
         for name in current:

@@ -17,6 +17,7 @@ import panel as pn
 import muI_core as core
 from app.nonlocal_views import NonlocalProfiles
 from app.page_layout import figure_grid
+from app.updates import set_changed
 from app.widgets import ParameterSlider
 
 __all__ = ["NonlocalPanel"]
@@ -54,11 +55,13 @@ class NonlocalPanel:
                                 title="Model", sizing_mode="stretch_width",
                                 css_classes=["model-card"])
         self.overlay = NonlocalProfiles(explorer.profiles)
-        self.pane = pn.Column(
+        # The log view's contents join the page when first shown (as the extra views do).
+        self._contents = [
             pn.pane.Markdown(f"### {self.overlay.title}", margin=(0, 10)),
             pn.pane.Markdown(self.overlay.note, margin=(0, 10), styles={"font-size": "13px"}),
-            figure_grid(self.overlay.figures),
-            sizing_mode="stretch_width", css_classes=["nonlocal-view"], visible=False)
+            figure_grid(self.overlay.figures)]
+        self.pane = pn.Column(sizing_mode="stretch_width", css_classes=["nonlocal-view"],
+                              visible=False)
 
     @property
     def figures(self) -> list:
@@ -69,10 +72,14 @@ class NonlocalPanel:
         """Show the controls of the current model and draw ``solution``'s nonlocal side."""
         nonlocal_mode = self.state.model != "local"
         available = entry.solver("nonlocal") is not None
-        self.model.visible = available or nonlocal_mode
+        set_changed(self.model, visible=available or nonlocal_mode)
         for name, slider in self.sliders.items():
             slider.visible = nonlocal_mode and name in {q.name for q in entry.nonlocal_numbers}
-        self.form.visible = self.note.visible = nonlocal_mode
+        set_changed(self.form, visible=nonlocal_mode)
+        set_changed(self.note, visible=nonlocal_mode)
         self.overlay.show(solution)
         if solution.profile is not None:
-            self.pane.visible = solution.nonlocal_profile is not None
+            shown = solution.nonlocal_profile is not None
+            if shown and not self.pane.objects:
+                self.pane.objects = self._contents
+            set_changed(self.pane, visible=shown)

@@ -32,6 +32,7 @@ from bokeh.palettes import Colorblind8
 from bokeh.plotting import figure
 
 import muI_core as core
+from app.updates import set_changed, set_columns
 
 __all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "intervals", "si_axes", "Y_STAR",
            "U_STAR"]
@@ -264,19 +265,19 @@ class ProfileFigures:
                         tau=axes["tau"], pressure=axes["pressure"])
             y_label = f"{_symbol(entry.y_label)} [mm]"
             u_label = f"{_symbol(entry.u_label)} [{axes['u_unit']}]"
-        self.source.data = data
+        set_columns(self.source, data)
         self._set_ranges(data)
         self._set_tooltips(axes, _symbol(entry.y_label))
         for fig in self.figures:
-            fig.yaxis.axis_label = y_label
-        self.fig_u.xaxis.axis_label = u_label
+            set_changed(fig.yaxis[0], axis_label=y_label)
+        set_changed(self.fig_u.xaxis[0], axis_label=u_label)
         has_reference = bool(view.reference_label)
-        self.u_linear_line.visible = has_reference
-        self.u_linear_item.visible = has_reference
+        set_changed(self.u_linear_line, visible=has_reference)
+        set_changed(self.u_linear_item, visible=has_reference)
         if has_reference:
-            self.u_linear_item.label = {"value": view.reference_label}
-        self.fig_u.legend.location = view.legend_locations["u"]
-        self.fig_phi.legend.location = view.legend_locations["phi"]
+            set_changed(self.u_linear_item, label={"value": view.reference_label})
+        set_changed(self.fig_u.legend[0], location=view.legend_locations["u"])
+        set_changed(self.fig_phi.legend[0], location=view.legend_locations["phi"])
         self._show_regions(solution, view)
         if rheology is not None:
             self._show_references(solution, rheology)
@@ -287,14 +288,14 @@ class ProfileFigures:
         Each with its y* / u* twin in proportion, and as the Reset tool's target.
         """
         y_end = float(data["y"][-1]) or 1.0
-        self.y_range.update(start=0.0, end=y_end, bounds=(0.0, y_end), reset_start=0.0,
-                            reset_end=y_end)
+        set_changed(self.y_range, start=0.0, end=y_end, bounds=(0.0, y_end), reset_start=0.0,
+                    reset_end=y_end)
         u = np.concatenate([data["u"], data["u_linear"][np.isfinite(data["u_linear"])]])
         lo, hi = min(float(np.min(u)), 0.0), float(np.max(u))
         pad = 0.04 * (hi - lo) if hi > lo else 1.0
         lo, hi = lo - (pad if lo < 0 else 0.0), hi + pad
-        self.fig_u.x_range.update(start=lo, end=hi, reset_start=lo, reset_end=hi)
-        self.u_star.update(start=lo / self.u_scale, end=hi / self.u_scale)
+        set_changed(self.fig_u.x_range, start=lo, end=hi, reset_start=lo, reset_end=hi)
+        set_changed(self.u_star, start=lo / self.u_scale, end=hi / self.u_scale)
 
     def _set_tooltips(self, axes: dict | None, y_symbol: str = "y") -> None:
         """Hover tooltips in the axes' units: y*, u* or y [mm], u [m/s | mm/s], stresses [Pa]."""
@@ -313,7 +314,7 @@ class ProfileFigures:
                 tips += [(f"{label} [Pa]", f"@{c}{{%.4g}}") for c, label in
                          (("tau", "|τ|"), ("pressure", "P"))
                          if np.isfinite(axes[c]).any()]
-            hover.update(tooltips=tips, formatters=form)
+            set_changed(hover, tooltips=tips, formatters=form)
 
     def _show_regions(self, solution, view) -> None:
         y = np.asarray(solution.region_y)
@@ -336,30 +337,30 @@ class ProfileFigures:
             self.edges.data = {"y": edges}
         if label is None:
             label = (0.9, view.region_labels.get(solution.regime, ""))
-        self.region_label.update(y=label[0], text=label[1])
+        set_changed(self.region_label, y=label[0], text=label[1])
         if edges:
             # Above the line, or below it near the top edge of the panel (not cut off there).
             below = edges[0] > 0.85
             text = (f"yield surface at {edges[0] * self.y_scale:.3g} mm"
                     if solution.si is not None else f"yield surface y = {edges[0]:.3f}")
-            self.yc_label.update(y=edges[0], text=text, y_offset=-4 if below else 4,
-                                 text_baseline="top" if below else "bottom")
+            set_changed(self.yc_label, y=edges[0], text=text, y_offset=-4 if below else 4,
+                        text_baseline="top" if below else "bottom")
         else:
-            self.yc_label.text = ""
+            set_changed(self.yc_label, text="")
 
     def _show_references(self, solution, rheology) -> None:
         phi, mu = solution.profile["phi"], solution.profile["mu"]
         lo = min(float(np.min(phi)), 0.975 * rheology.phi_max)
         hi = max(float(np.max(phi)), rheology.phi_max)
         pad = 0.04 * (hi - lo)
-        self.fig_phi.x_range.update(start=lo - pad, end=hi + pad)
+        set_changed(self.fig_phi.x_range, start=lo - pad, end=hi + pad)
         lo = min(float(np.min(mu)), rheology.mu_s)
         hi = max(float(np.max(mu)), rheology.mu_2)
         pad = 0.05 * (hi - lo)
-        self.fig_mu.x_range.update(start=lo - pad, end=hi + 2 * pad)
-        self.mu_s_span.location = rheology.mu_s
-        self.mu_2_span.location = rheology.mu_2
-        self.mu_labels[0].x = rheology.mu_s
-        self.mu_labels[1].x = rheology.mu_2
-        self.phi_max_span.location = rheology.phi_max
-        self.phi_tol_span.location = rheology.phi_max * 0.98
+        set_changed(self.fig_mu.x_range, start=lo - pad, end=hi + 2 * pad)
+        set_changed(self.mu_s_span, location=rheology.mu_s)
+        set_changed(self.mu_2_span, location=rheology.mu_2)
+        set_changed(self.mu_labels[0], x=rheology.mu_s)
+        set_changed(self.mu_labels[1], x=rheology.mu_2)
+        set_changed(self.phi_max_span, location=rheology.phi_max)
+        set_changed(self.phi_tol_span, location=rheology.phi_max * 0.98)

@@ -13,18 +13,27 @@ it or returns why not. A refused value is never left in a box: the box is set
 back to the value actually used. The number boxes carry no ``start``/``end``, so
 the browser does not clamp an out-of-range number silently either; the server
 refuses it with a reason.
+
+The slider is a :class:`ImmediateFloatSlider`: Panel processes its value as soon as it
+arrives instead of after its 50 ms batching delay (``Syncable._debounce``), a private
+Panel API pinned in ``pyproject.toml`` and checked by ``tests/app/test_app_view.py``.
 """
 
 from __future__ import annotations
 
 import math
+import time
+import typing
 from collections.abc import Callable
 
 import panel as pn
 import param
 from bokeh.models import CustomJSTickFormatter
 
-__all__ = ["ParameterSlider", "ParameterInput", "bind_choice", "direct_commit"]
+from app.updates import set_changed
+
+__all__ = ["HTMLText", "ImmediateFloatSlider", "ParameterSlider", "ParameterInput", "bind_choice",
+           "direct_commit"]
 
 _LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
 
@@ -66,6 +75,53 @@ def bind_choice(widget: pn.widgets.Widget, owner: param.Parameterized, pname: st
     return widget
 
 
+class ImmediateFloatSlider(pn.widgets.FloatSlider):
+    """Panel's ``FloatSlider`` whose isolated value changes skip Panel's batching delay.
+
+    Panel holds every browser change of a widget for ``_debounce`` (50 ms) before its
+    watchers run, except the properties listed in ``_priority_changes``
+    (``panel.reactive.Syncable._server_change`` reads it once per change it schedules,
+    Panel 1.9). Here ``value`` is listed when the previous change was scheduled more
+    than ``_debounce`` ago: a single move (a click on the track, a key press, the
+    first tick of a drag) is processed at once, while the ticks of a fast drag are
+    batched as Panel does, at most one update per 50 ms, so that the browser is not
+    sent more frames than it can paint. Changes arriving while one is processed
+    merge into one either way (Panel queues them in ``_events``).
+    """
+
+    # Nor does a move raise Panel's process-wide busy flag (``pn.state.busy``, for loading
+    # indicators, which this page has none of): its bookkeeping cost ~2 ms per move.
+    _busy__ignore: typing.ClassVar[list[str]] = ["value"]
+
+    def __init__(self, **params) -> None:
+        super().__init__(**params)
+        self._last_scheduled = -math.inf
+
+    @property
+    def _priority_changes(self) -> list[str]:
+        now = time.monotonic()
+        isolated = now - self._last_scheduled > self._debounce / 1e3
+        self._last_scheduled = now
+        return ["value"] if isolated else []
+
+
+class HTMLText(pn.pane.HTML):
+    """Panel's ``HTML`` pane whose ``object`` changes send the new text only.
+
+    On every change of ``object`` Panel's pane recomputes each property of its Bokeh
+    model (design, styles, stylesheets) and assigns them all again
+    (``HTMLBasePane._update``, Panel 1.9), most of the server's cost of a status line
+    that changes on every slider move. The text goes through the pane's own
+    transformation (``_transform_object``: sanitizing if asked, then escaping for the
+    model), so the browser shows exactly what the stock pane would.
+    """
+
+    def _update(self, ref: str, model) -> None:
+        text = self._transform_object(self.object)["object"]
+        if model.text != text:
+            model.text = text
+
+
 class ParameterSlider(pn.viewable.Viewer):
     """Slider + number box for the numeric parameter ``owner.<pname>``.
 
@@ -96,7 +152,7 @@ class ParameterSlider(pn.viewable.Viewer):
         self._start, self._end = (math.log10(lo), math.log10(hi)) if log else (lo, hi)
         key = key or pname
         fmt = CustomJSTickFormatter(code=_LOG_FORMAT) if log else "0[.]000"
-        self.slider = pn.widgets.FloatSlider(
+        self.slider = ImmediateFloatSlider(
             label=label, start=self._start, end=self._end,
             step=(self._end - self._start) / steps, value=self._to_slider(getattr(owner, pname)),
             format=fmt, show_value=False, sizing_mode="stretch_width", margin=(5, 5, 5, 10),
@@ -138,8 +194,8 @@ class ParameterSlider(pn.viewable.Viewer):
 
     @disabled.setter
     def disabled(self, value: bool) -> None:
-        self.slider.disabled = value
-        self.input.disabled = value
+        set_changed(self.slider, disabled=value)
+        set_changed(self.input, disabled=value)
 
     def _to_slider(self, value: float) -> float:
         x = math.log10(value) if (self.log and value > 0) else (self._start if self.log else value)
