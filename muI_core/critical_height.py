@@ -185,7 +185,7 @@ def critical_layer(alpha: float, epsilon: float, rheology: Rheology):
 
 
 def _newton_array(theta, log_x, kappa, I0, law):
-    """Safeguarded Newton on every entry of theta; bisection fallback. Returns theta, rho, 1-rho.
+    """Safeguarded Newton on every entry of 1-D theta; bisection fallback -> theta, rho, 1-rho.
 
     The residual is increasing in theta, so each iterate that is not inside
     the running bracket [lo, hi] is replaced by the bisection point. An entry
@@ -301,7 +301,9 @@ def _top_reduced_friction_array(x: np.ndarray, rheology: Rheology):
                                  _THETA_MIN, _theta_max(law))
         if np.any(inside):
             theta[inside] = spline(log_x[inside])
-    theta, rho, rho_c = _newton_array(theta, log_x, kappa, I0, law)
+    # The bracketed pass indexes entries by flat position: solve on the flat arrays.
+    theta, rho, rho_c = (a.reshape(x.shape) for a in
+                         _newton_array(theta.ravel(), log_x.ravel(), kappa, I0, law))
     tiny = x < _tiny_x(rheology)
     if np.any(tiny):  # asymptote; the caller forms Lambda_critical itself where x underflows
         rho[tiny] = np.sqrt(2.0 * (x[tiny] / (I0 * kappa)))

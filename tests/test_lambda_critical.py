@@ -89,6 +89,23 @@ def test_broadcasting():
     assert isinstance(zero_d, float)
 
 
+@pytest.mark.parametrize("I0", [1e-4, 1e-6, 3.0])
+def test_two_dimensional_grid_with_entries_left_to_the_bracketed_pass(I0):
+    """A 2-D (alpha, epsilon) grid like the app's map, with I0 far from glass beads' so that
+    entries are left to the bracketed Newton pass (it indexed a 2-D array by flat position:
+    IndexError at I0 = 1e-4 on a 256 x 256 grid). Sampled entries against the reference."""
+    rheology = Rheology(mu_s=GB.mu_s, mu_2=GB.mu_2, I0=I0)
+    alpha = np.logspace(-4, 3, 64)[:, None]
+    eps = np.logspace(-4, 3, 48)[None, :]
+    got = lambda_critical(alpha, eps, rheology)
+    assert got.shape == (64, 48) and np.all(np.isfinite(got))
+    # (at large alpha*epsilon with I0 <= 1e-4 the reference's bracket fails: not sampled)
+    for i, j in [(0, 0), (10, 40), (33, 7), (20, 20)]:
+        expected = ref.lambda_critical(float(alpha[i, 0]), float(eps[0, j]),
+                                       ref.rheo_of(rheology))
+        assert got[i, j] == pytest.approx(expected, rel=1e-9)
+
+
 # ---------------------------------------------------------------------------------------------
 # limits and scaling
 # ---------------------------------------------------------------------------------------------
