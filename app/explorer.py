@@ -38,6 +38,7 @@ from app.plots import ProfileFigures  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
+from app.transient_panel import TransientPanel  # noqa: E402
 from app.url import bind_url  # noqa: E402
 from app.views import VIEWS  # noqa: E402
 from app.widgets import ParameterInput, ParameterSlider, bind_choice  # noqa: E402
@@ -194,8 +195,10 @@ class Explorer(pn.viewable.Viewer):
         self.history_slot = pn.Column(width=0, height=0, margin=0)  # app.url's component
         self.lessons = LessonPanel(self)  # its ?lesson=&step= are read by sync_with_url
         self.copy_python = CopyAsPython(self)
+        self.transient = TransientPanel(self)  # start-up / stop animations, off the loop
         self.main = pn.Column(self.history_slot, self.lessons, self.url_alert, self.message,
-                              self.status, self.profile_pane, *self.view_panes.values(),
+                              self.status, self.profile_pane, self.transient,
+                              *self.view_panes.values(),
                               self.copy_python, self.equations,
                               sizing_mode="stretch_width", min_width=600)
         self._layout = pn.Row(self.sidebar, self.main, sizing_mode="stretch_width")

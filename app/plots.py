@@ -107,6 +107,11 @@ class ProfileFigures:
         self.u_linear_line = self.fig_u.line(
             "u_linear", "y", color=COLORS["second"], line_dash="dashed",
             legend_label="linearised (Bingham)", **line)
+        # One frame u(y, t) of a start-up or stop (app.transient_panel), hidden when idle.
+        self.transient = ColumnDataSource(data={"y": [], "u": []}, name="transient")
+        self.transient_line = self.fig_u.line("u", "y", source=self.transient, line_width=3,
+                                              color=COLORS["flag"], legend_label="u(y, t)",
+                                              visible=False, name="transient_line")
         phi_line = self.fig_phi.line("phi", "y", color=COLORS["main"], **line)
         self.phi_flag_line = self.fig_phi.scatter(
             "phi_flagged", "y", source=src, color=COLORS["flag"], size=4,
@@ -171,6 +176,9 @@ class ProfileFigures:
         self.fig_phi.legend.location = "top_left"
         self.u_linear_item = next(item for item in self.fig_u.legend.items
                                   if self.u_linear_line in item.renderers)
+        self.transient_item = next(item for item in self.fig_u.legend.items
+                                   if self.transient_line in item.renderers)
+        self.transient_item.visible = False
         # x ranges that always include the reference lines (μs, μ2, Φmax and its 2 % band).
         self.fig_phi.x_range = Range1d(0.58, 0.605, name="phi_range")
         self.fig_mu.x_range = Range1d(0.0, 1.0, name="mu_range")
@@ -200,6 +208,13 @@ class ProfileFigures:
         self._show_regions(solution, view)
         if rheology is not None:
             self._show_references(solution, rheology)
+
+    def show_transient(self, y=None, u=None) -> None:
+        """Draw one frame ``u(y)`` of a transient over the steady profile; no arguments: hide it."""
+        shown = y is not None
+        self.transient.data = {"y": np.asarray(y if shown else [], dtype=float),
+                               "u": np.asarray(u if shown else [], dtype=float)}
+        self.transient_line.visible = self.transient_item.visible = shown
 
     def _show_regions(self, solution, view) -> None:
         y = np.asarray(solution.profile["y"])

@@ -92,6 +92,9 @@ class ConfigurationView:
     legend_locations : mapping
         Legend position in the velocity (``"u"``) and packing-fraction (``"phi"``) plots,
         where its profiles leave room.
+    transient_sweep : str or None
+        The number (a name of the entry's ``numbers``) that the plot of the start-up's
+        ``time_to_steady`` sweeps (:mod:`app.transient_panel`); ``None``: no such plot.
     """
 
     label: str
@@ -105,6 +108,7 @@ class ConfigurationView:
     extra_views: tuple[type, ...] = ()
     legend_locations: Mapping[str, str] = dataclasses.field(
         default_factory=lambda: {"u": "bottom_right", "phi": "bottom_left"})
+    transient_sweep: str | None = None
 
 
 #: The app registry: the same keys as :data:`muI_core.CONFIGURATIONS`.
@@ -115,6 +119,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
         si_status=status.plane_shear_si,
         region_labels={"static": "static bed", "full": "whole gap sheared"},
         extra_views=(RegimeMap,),
+        transient_sweep="Lambda",
     ),
     "poiseuille": ConfigurationView(
         label="Poiseuille",
@@ -128,6 +133,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
                           "β = √(−KH/P0): flows in [√(2μs), √(2μ₂)) = [{lo}, {hi})"),
         extra_views=(BetaView,),
         legend_locations={"u": "center_left", "phi": "center_left"},
+        transient_sweep="beta",
     ),
     "inclined_plane": ConfigurationView(
         label="inclined plane",
@@ -139,5 +145,6 @@ VIEWS: Mapping[str, ConfigurationView] = {
                           "θ [°]: flows in (θs, θ₂) = ({lo}°, {hi}°)"),
         extra_views=(FlowRuleView,),
         legend_locations={"u": "bottom_right", "phi": "top_left"},
+        transient_sweep="theta",
     ),
 }
