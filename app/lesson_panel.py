@@ -17,6 +17,7 @@ Each step's state is applied by :meth:`app.state.ExplorerState.commit` (all or n
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Mapping
 
@@ -270,6 +271,9 @@ class LessonPanel(pn.viewable.Viewer):
     def _finish(self) -> None:
         self.highlight.show(self.runner.highlight() if self.runner else None)
         self._render_text()
+        transient = getattr(self.explorer, "transient", None)  # app.transient_panel
+        if self.runner is not None and self.runner.step.action and transient is not None:
+            pn.state.execute(functools.partial(transient.run, self.runner.step.action))
 
     def _show_answer(self) -> None:
         self.answer.visible = True

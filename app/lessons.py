@@ -45,6 +45,7 @@ __all__ = [
     "LESSON_DIR",
     "REGIONS",
     "QUANTITIES",
+    "ACTIONS",
     "LessonError",
     "Highlight",
     "Step",
@@ -68,13 +69,17 @@ QUANTITIES = frozenset({
     "Lambda_critical", "y_c", "shear_stress", "flowing_thickness", "fit_constant",
     "asymptotic_constant", "fit_Lambda_critical", "fit_error_percent", "u_max", "u_max_linear",
     "u_max_excess_percent", "plug_half_width", "beta_min", "beta_max", "K_min", "Lambda", "beta",
+    "time_to_steady", "Lambda_time_to_steady", "t_stop",
 })
 
 _LESSON_FIELDS = {"title": str, "summary": str, "steps": list}
 _LESSON_OPTIONAL = {"source": str, "order": int}
 _STEP_FIELDS = {"title": str, "state": dict, "highlight": (str, list), "notice": str,
                 "question": str, "answer": str}
-_STEP_OPTIONAL = {"regime": str, "values": dict}
+_STEP_OPTIONAL = {"regime": str, "values": dict, "action": str}
+#: What a step may start once its state is shown (``action = "start_up"``): a transient of
+#: the registry (``Configuration.solver(kind)``), animated by :mod:`app.transient_panel`.
+ACTIONS = ("start_up", "stop")
 
 
 class LessonError(ValueError):
@@ -176,7 +181,8 @@ class Step:
 
     ``state`` maps URL parameter names to their values as strings (as a query string
     holds them); ``highlight`` is a name of :data:`REGIONS` or a ``(bottom, top)``
-    interval of y*; ``values`` names the numbers the text quotes (name -> printed text).
+    interval of y*; ``values`` names the numbers the text quotes (name -> printed text);
+    ``action`` a transient (one of :data:`ACTIONS`) the step starts once its state is shown.
     """
 
     title: str
@@ -187,6 +193,7 @@ class Step:
     answer: str
     regime: str | None = None
     values: Mapping[str, str] = dataclasses.field(default_factory=lambda: MappingProxyType({}))
+    action: str | None = None
 
     def resolve_highlight(self, solution: Solution) -> Highlight | None:
         """The highlight of this step for ``solution`` (None if the region is absent)."""
@@ -276,10 +283,13 @@ def _parse_step(raw: object, where: str) -> Step:
             raise LessonError(f"{where}: field `values.{key}` must be the number as printed "
                               "in the text, in quotes (e.g. \"9.96\")")
         values[key] = value
+    if raw.get("action", ACTIONS[0]) not in ACTIONS:
+        raise LessonError(f"{where}: field `action` = {raw['action']!r} is not one of "
+                          f"{', '.join(ACTIONS)}")
     return Step(title=raw["title"], state=MappingProxyType(state),
                 highlight=_parse_highlight(raw["highlight"], where), notice=raw["notice"],
                 question=raw["question"], answer=raw["answer"], regime=raw.get("regime"),
-                values=MappingProxyType(values))
+                values=MappingProxyType(values), action=raw.get("action"))
 
 
 def _check_step_state(step: Step, where: str) -> None:
@@ -292,6 +302,10 @@ def _check_step_state(step: Step, where: str) -> None:
     if step.regime is not None and solution.regime != step.regime:
         raise LessonError(f"{where}: field `regime` = {step.regime!r}, but this state gives "
                           f"{solution.regime!r} ({solution.message or solution.status})")
+    if step.action is not None and core.CONFIGURATIONS[state.configuration].solver(
+            step.action) is None:
+        raise LessonError(f"{where}: field `action` = {step.action!r}: {state.configuration} "
+                          "has no such transient")
     if solution.result is not None and step.resolve_highlight(solution) is None:
         raise LessonError(f"{where}: field `highlight` = {step.highlight!r} does not exist "
                           f"in this state (regime {solution.regime!r})")

@@ -63,6 +63,14 @@ def _exact(s):
     return float(core.lambda_critical(s.numbers.alpha, s.numbers.epsilon, _rheology(s)))
 
 
+def _transient(s, kind):
+    """The start-up or stop of the step's configuration, with the solvers' own defaults
+    (n = 201, as the app's panel; the stop's extra inputs at the registry's defaults)."""
+    entry = core.CONFIGURATIONS[s.configuration]
+    numbers = {q.name: getattr(s.numbers, q.name) for q in entry.numbers}
+    return entry.run(kind=kind, rheology=_rheology(s), **numbers)
+
+
 #: Each quantity a lesson may quote, computed with muI_core at the step's state.
 COMPUTE = {
     "Lambda": lambda s: s.numbers.Lambda,
@@ -88,6 +96,11 @@ COMPUTE = {
     "beta_max": lambda s: math.sqrt(2 * _rheology(s).mu_2),
     # Flow threshold of the gradient: beta^2 = -K H / P0 = 2 mu_s.
     "K_min": lambda s: 2 * _rheology(s).mu_s * s.si.P0 / s.si.H,
+    "time_to_steady": lambda s: _transient(s, "start_up").time_to_steady,
+    # In the unit of one grain, rho U0 d / P0 = T / Lambda (T = rho U0 H / P0, H = Lambda d).
+    "Lambda_time_to_steady": lambda s: s.numbers.Lambda * _transient(s, "start_up")
+    .time_to_steady,
+    "t_stop": lambda s: _transient(s, "stop").t_stop,
 }
 
 #: A number in running text: not part of a symbol (U0, I0, 2μs, √(2...), β²/2).
@@ -190,6 +203,8 @@ HEADER = 'title = "T"\nsummary = "S"\n'
     (HEADER + GOOD_STEP.replace('notice = "n"', 'notice = "  "'), r"field `notice` is empty"),
     (HEADER + GOOD_STEP.replace('notice = "n"', "notice = 3"), r"`notice` must be a str"),
     (HEADER + "steps = []\n", r"bad\.toml: field `steps` is empty"),
+    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\naction = "explode"'),
+     r"field `action` = 'explode' is not one of start_up, stop"),
     (HEADER + GOOD_STEP.replace('title = "One"', 'title = "One'), r"bad\.toml: not valid TOML"),
 ])
 def test_an_invalid_lesson_file_is_an_error_naming_file_step_and_field(tmp_path, text,
