@@ -84,13 +84,17 @@ class Job:
     n: int = TRANSIENT_POINTS
 
 
-@functools.lru_cache(maxsize=32)
-def transient(job: Job):
-    """The ``StartUpResult`` / ``StopResult`` of ``job`` (cached; raises the core's errors)."""
+def _solve(job: Job):
     solve = core.CONFIGURATIONS[job.configuration].solver(job.kind)
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore")
         return solve(**dict(job.numbers), rheology=job.rheology, n=job.n)
+
+
+@functools.lru_cache(maxsize=32)
+def transient(job: Job):
+    """The ``StartUpResult`` / ``StopResult`` of ``job`` (cached; raises the core's errors)."""
+    return _solve(job)
 
 
 def sweep_values(configuration: str, rheology: core.Rheology,
@@ -133,7 +137,7 @@ def time_to_steady_sweep(job: Job) -> tuple[str, np.ndarray, np.ndarray]:
         point = dataclasses.replace(job, numbers=tuple(sorted({**numbers, name: float(x)}
                                                               .items())))
         try:
-            t = transient.__wrapped__(point).time_to_steady
+            t = _solve(point).time_to_steady
         except ValueError:  # ParameterError, NoSteadyStateError: no point there
             continue
         if 0.0 < t < math.inf:
@@ -186,7 +190,7 @@ class TransientPanel(pn.viewable.Viewer):
         for entry in core.CONFIGURATIONS.values():
             for q in entry.stop_numbers:
                 if q.name not in self.stop_inputs:
-                    box = pn.widgets.FloatInput(name=q.label, value=q.default, step=q.step,
+                    box = pn.widgets.FloatInput(label=q.label, value=q.default, step=q.step,
                                                 start=q.bounds[0], end=q.bounds[1], width=110,
                                                 css_classes=[f"transient-{q.name}"])
                     box.param.watch(self._on_state, "value")
