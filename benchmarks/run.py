@@ -28,6 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.nonlocal_bench import nonlocal_rows  # noqa: E402
 from benchmarks.transient_bench import transient_benchmarks  # noqa: E402
+from benchmarks.transient_panel_bench import transient_panel_benchmark  # noqa: E402
 from muI_core import (  # noqa: E402
     GLASS_BEADS,
     lambda_critical,
@@ -181,6 +182,7 @@ def main(argv=None) -> int:
         print(f"  lambda_critical {side}x{side}: {t * 1e3:8.1f} ms = "
               f"{t / side**2 * 1e9:6.0f} ns per point")
     transient_benchmarks(median_seconds, max(3, rep // 3))
+    transient_panel_benchmark()
     failed = [r[0] for r in rows if r[1] > r[3]]
     if failed:
         print("ABOVE CEILING:", ", ".join(failed))
