@@ -39,7 +39,8 @@ from collections.abc import Callable
 import numpy as np
 import panel as pn
 import param
-from bokeh.models import ColumnDataSource, Span
+from bokeh.layouts import gridplot
+from bokeh.models import ColumnDataSource, Range1d, Span
 from bokeh.plotting import figure
 from panel.io.state import set_curdoc
 
@@ -150,6 +151,57 @@ def _fmt(x: float) -> str:
     return f"{x:.3g}"
 
 
+class _SweepPlot:
+    """The figure of time_to_steady against one number: curve, current point, marker line.
+
+    Bokeh names: ``transient_sweep_<name>`` (the curve's source), ``..._point`` and
+    ``..._current`` (the marker).
+    """
+
+    def __init__(self, q: core.Quantity) -> None:
+        tag = f"transient_sweep_{q.name}"
+        # Fixed ranges, set from the data (an automatic range over no data re-lays out the
+        # page at every paint: Bokeh's "could not set initial ranges").
+        self.x_type = "log" if q.scale == "log" else "linear"
+        self.source = ColumnDataSource(data={"x": [], "t": []}, name=tag)
+        self.point = ColumnDataSource(data={"x": [], "t": []}, name=f"{tag}_point")
+        self.marker = Span(location=q.default, dimension="height", line_color=COLORS["ref"],
+                           line_dash="dashed", name=f"{tag}_current")
+        fig = figure(height=230, sizing_mode="stretch_width", min_width=300, tools=TOOLS,
+                     x_axis_type=self.x_type, y_axis_type="log",
+                     x_range=Range1d(*q.softbounds), y_range=Range1d(0.1, 10.0),
+                     x_axis_label=q.label, y_axis_label="time to steady state t*",
+                     title=f"Start-up: time to steady state against {q.symbol}")
+        fig.line("x", "t", source=self.source, color=COLORS["main"], line_width=2)
+        fig.scatter("x", "t", source=self.source, color=COLORS["main"], size=5)
+        fig.scatter("x", "t", source=self.point, color=COLORS["flag"], size=10,
+                    legend_label="current")
+        fig.add_layout(self.marker)
+        fig.legend.location = "top_left"
+        fig.legend.background_fill_alpha = 0.7
+        self.figure = fig
+        # In a gridplot, as every figure of the page: a bare figure in a Bokeh pane takes the
+        # pane's properties and, in Panel 1.9 / Bokeh 3.9, stops the page's layout from
+        # re-rendering (controls shown later stay empty). Shown or hidden as a Column.
+        self.pane = pn.Column(
+            pn.pane.Bokeh(gridplot([[fig]], toolbar_location="right", merge_tools=True,
+                                   sizing_mode="stretch_width"), sizing_mode="stretch_width"),
+            sizing_mode="stretch_width", visible=False, css_classes=[f"{tag}-plot"])
+
+    def show(self, x: np.ndarray, t: np.ndarray) -> None:
+        """Plot ``t`` against ``x`` (a sweep), ranges fitted with a margin."""
+        self.source.data = {"x": x, "t": t}
+        if not x.size:
+            return
+        if self.x_type == "log":
+            lo, hi = float(x.min()) / 1.15, float(x.max()) * 1.15
+        else:
+            pad = 0.04 * (float(x.max() - x.min()) or 1.0)
+            lo, hi = float(x.min()) - pad, float(x.max()) + pad
+        self.figure.x_range.update(start=lo, end=hi)
+        self.figure.y_range.update(start=float(t.min()) / 1.5, end=float(t.max()) * 1.5)
+
+
 class TransientPanel(pn.viewable.Viewer):
     """Start-up / Stop buttons, the frame player, status, message and the sweep plot.
 
@@ -210,19 +262,12 @@ class TransientPanel(pn.viewable.Viewer):
         self.sweep_button = pn.widgets.Button(label="Compute sweep", width=140,
                                               css_classes=["transient-sweep-button"])
         self.sweep_button.on_click(self._sweep_clicked)
-        self.sweep_source = ColumnDataSource(data={"x": [], "t": []}, name="transient_sweep")
-        self.sweep_point = ColumnDataSource(data={"x": [], "t": []},
-                                            name="transient_sweep_point")
-        self.sweep_marker = Span(location=0.0, dimension="height", line_color=COLORS["ref"],
-                                 line_dash="dashed", name="transient_sweep_current")
-        self.sweep_figures = {}
+        # One sweep plot per swept number (its own sources), only the current one visible.
+        self.sweeps: dict[str, _SweepPlot] = {}
         for key in core.CONFIGURATIONS:
             name = VIEWS[key].transient_sweep
-            if name is not None and name not in self.sweep_figures:
-                self.sweep_figures[name] = self._sweep_figure(core.CONFIGURATIONS[key]
-                                                              .number(name))
-        self.sweep_pane = pn.pane.Bokeh(next(iter(self.sweep_figures.values()), None),
-                                        sizing_mode="stretch_width")
+            if name is not None and name not in self.sweeps:
+                self.sweeps[name] = _SweepPlot(core.CONFIGURATIONS[key].number(name))
         self.sweep_note = pn.pane.HTML("", disable_math=True, css_classes=["transient-sweep"],
                                        margin=(0, 10), styles={"font-size": "13px"})
         controls = pn.FlexBox(*self.buttons.values(), *self.stop_inputs.values(), self.player,
@@ -230,22 +275,9 @@ class TransientPanel(pn.viewable.Viewer):
         self.card = pn.Card(
             controls, self.message, self.status,
             pn.Row(self.sweep_button, self.sweep_note, sizing_mode="stretch_width"),
-            self.sweep_pane, title="Start-up and stopping (u(y, t))", collapsed=False,
+            *(plot.pane for plot in self.sweeps.values()),
+            title="Start-up and stopping (u(y, t))", collapsed=False,
             sizing_mode="stretch_width", css_classes=["transient-card"], margin=(5, 5))
-
-    def _sweep_figure(self, q: core.Quantity):
-        fig = figure(height=230, sizing_mode="stretch_width", tools=TOOLS,
-                     x_axis_type="log" if q.scale == "log" else "linear", y_axis_type="log",
-                     x_axis_label=q.label, y_axis_label="time to steady state t*",
-                     title=f"Start-up: time to steady state against {q.symbol}")
-        fig.line("x", "t", source=self.sweep_source, color=COLORS["main"], line_width=2)
-        fig.scatter("x", "t", source=self.sweep_source, color=COLORS["main"], size=5)
-        fig.scatter("x", "t", source=self.sweep_point, color=COLORS["flag"], size=10,
-                    legend_label="current")
-        fig.add_layout(self.sweep_marker)
-        fig.legend.location = "top_left"
-        fig.legend.background_fill_alpha = 0.7
-        return fig
 
     def __panel__(self):
         return self.card
@@ -423,7 +455,7 @@ class TransientPanel(pn.viewable.Viewer):
             return
         name, x, t = outcome
         self._sweep_key = job
-        self.sweep_source.data = {"x": x, "t": t}
+        self.sweeps[name].show(x, t)
         self.sweep_note.object = markup.paragraphs([
             f"{x.size} start-ups at n = {job.n} grid points (the animation uses "
             f"{TRANSIENT_POINTS}); time in the start-up's unit."])
@@ -436,12 +468,13 @@ class TransientPanel(pn.viewable.Viewer):
         if name is None:
             return
         x = float(getattr(s.numbers, name))
-        self.sweep_marker.location = x
+        plot = self.sweeps[name]
+        plot.marker.location = x
         r = self.result
         if self.kind == "start_up" and r is not None and 0 < r.time_to_steady < math.inf:
-            self.sweep_point.data = {"x": [x], "t": [float(r.time_to_steady)]}
-        elif len(self.sweep_point.data["x"]):
-            self.sweep_point.data = {"x": [], "t": []}
+            plot.point.data = {"x": [x], "t": [float(r.time_to_steady)]}
+        elif len(plot.point.data["x"]):
+            plot.point.data = {"x": [], "t": []}
 
     # ------------------------------------------------------------ cancelling
     def _on_state(self, *events) -> None:
@@ -456,16 +489,18 @@ class TransientPanel(pn.viewable.Viewer):
         for name, box in self.stop_inputs.items():
             box.visible = name in stop_names
         name = VIEWS[s.configuration].transient_sweep
-        self.sweep_pane.visible = self.sweep_button.visible = name is not None
-        if name is not None:
-            self.sweep_pane.object = self.sweep_figures[name]
+        self.sweep_button.visible = name is not None
+        for number, plot in self.sweeps.items():
+            plot.pane.visible = number == name
         if self._inputs_key is not None and self._inputs_key == self.inputs_key():
             self._mark_sweep()
             return  # a refused change: the animation stays
         self.cancel()
         if self._sweep_key != self.sweep_job():
             self._sweep_key = None
-            self.sweep_source.data = {"x": [], "t": []}
+            for plot in self.sweeps.values():
+                if len(plot.source.data["x"]):
+                    plot.source.data = {"x": [], "t": []}
             self.sweep_note.object = markup.paragraphs([
                 "Press “Compute sweep” (or Start-up) for the time to steady state against "
                 f"{entry.number(name).symbol}."] if name else [])

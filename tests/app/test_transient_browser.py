@@ -58,9 +58,9 @@ def test_start_up_plays_scrubs_and_goes_away_with_a_slider(server, page):
     wait_text(p, STATUS, f"t = {reference.t[50]:.3g} of {reference.t[-1]:.3g}")
     np.testing.assert_allclose(page.source("transient")["y"], reference.y, rtol=1e-12)
     # The sweep followed the start-up: the core's time_to_steady at the sweep's own Lambdas.
-    p.wait_for_function("() => Bokeh.documents[0].get_model_by_name('transient_sweep')"
+    p.wait_for_function("() => Bokeh.documents[0].get_model_by_name('transient_sweep_Lambda')"
                         ".data.x.length > 10", timeout=20_000)
-    sweep = page.source("transient_sweep")
+    sweep = page.source("transient_sweep_Lambda")
     k = len(sweep["x"]) // 2
     assert sweep["t"][k] == pytest.approx(core.start_up_plane_shear(
         sweep["x"][k], 0.158, 0.00736, n=101).time_to_steady, rel=1e-9)
@@ -85,9 +85,9 @@ def test_another_session_is_served_while_a_sweep_computes(server, chromium):
         set_input(b.page, ".lambda-input", 7)
         wait_status(b.page, "Λ = 7")
         # B's change was painted while A's 16 start-ups were still running.
-        assert a.source("transient_sweep")["x"] == []
+        assert a.source("transient_sweep_beta")["x"] == []
         wait_text(a.page, ".transient-sweep", "16 start-ups|1[2-5] start-ups", timeout=30_000)
-        assert len(a.source("transient_sweep")["x"]) >= 12
+        assert len(a.source("transient_sweep_beta")["x"]) >= 12
     finally:
         for bp in (a, b):
             bp.page.close()

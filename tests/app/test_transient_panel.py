@@ -176,14 +176,16 @@ def test_every_configuration_gets_its_buttons_and_sweep_from_the_registries(pane
     name = VIEWS[key].transient_sweep
     assert panel.sweep_button.visible == (name is not None)
     assert name in {q.name for q in entry.numbers}
-    assert panel.sweep_pane.object.xaxis.axis_label == entry.number(name).label
+    shown = [number for number, plot in panel.sweeps.items() if plot.pane.visible]
+    assert shown == [name]
+    assert panel.sweeps[name].figure.xaxis.axis_label == entry.number(name).label
 
 
 def test_the_sweep_is_the_core_s_time_to_steady_across_the_number(panel):
     state = panel.explorer.state
     state.commit((state, "configuration", "poiseuille"), (state.numbers, "beta", 1.0))
     assert asyncio.run(panel.sweep()) is True
-    x, t = (np.asarray(panel.sweep_source.data[k]) for k in ("x", "t"))
+    x, t = (np.asarray(panel.sweeps["beta"].source.data[k]) for k in ("x", "t"))
     r = core.GLASS_BEADS
     lo, hi = np.sqrt(2 * r.mu_s), np.sqrt(2 * r.mu_2)  # the channel's flow window
     assert 12 <= x.size <= tp.SWEEP_POINTS and lo < x.min() and x.max() < hi
@@ -191,12 +193,13 @@ def test_the_sweep_is_the_core_s_time_to_steady_across_the_number(panel):
     k = x.size // 2
     assert t[k] == pytest.approx(core.start_up_poiseuille(20.0, x[k], n=tp.SWEEP_GRID)
                                  .time_to_steady, rel=1e-12)
-    assert panel.sweep_marker.location == 1.0
+    assert panel.sweeps["beta"].marker.location == 1.0
     # Another beta: same sweep (beta is swept), the marker moves; another Lambda: cleared.
     state.commit((state.numbers, "beta", 1.05))
-    assert len(panel.sweep_source.data["x"]) == x.size and panel.sweep_marker.location == 1.05
+    assert len(panel.sweeps["beta"].source.data["x"]) == x.size
+    assert panel.sweeps["beta"].marker.location == 1.05
     state.commit((state.numbers, "Lambda", 30.0))
-    assert len(panel.sweep_source.data["x"]) == 0
+    assert len(panel.sweeps["beta"].source.data["x"]) == 0
 
 
 def test_a_lesson_step_with_an_action_starts_it(explorer):
