@@ -322,7 +322,7 @@ class TransientPanel(pn.viewable.Viewer):
         self.status.object = markup.paragraphs([f"Computing the {KINDS[kind].lower()}…"])
         outcome = await self._off_loop(transient, job)
         if generation != self._generation:
-            return True  # cancelled meanwhile: its flags were reset by _cancel
+            return True  # cancelled meanwhile: its flags were reset by cancel()
         self.computing = False
         self._on_document(doc, functools.partial(self._apply, kind, key, outcome))
         if kind == "start_up" and not isinstance(outcome, BaseException):

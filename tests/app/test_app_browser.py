@@ -166,7 +166,7 @@ def test_map_click_sets_alpha_epsilon(server, page):
     page.open(server.url)
     p = page.page
     alpha0 = float(p.locator(".alpha-input input").first.input_value())
-    canvas = p.locator(".bk-Canvas").nth(4)  # profiles use 4 canvases, then the map
+    canvas = p.locator(".regime_map-view .bk-Canvas").first  # the map (left), by its view
     canvas.scroll_into_view_if_needed()
     box = canvas.bounding_box()
     p.mouse.click(box["x"] + box["width"] * 0.35, box["y"] + box["height"] * 0.5)

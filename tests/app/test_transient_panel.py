@@ -209,3 +209,15 @@ def test_a_lesson_step_with_an_action_starts_it(explorer):
     assert explorer.transient.kind == "stop"
     assert explorer.transient.result.t_stop == pytest.approx(reference.t_stop, rel=1e-12)
     explorer.lessons.read_url({})
+
+
+def test_si_mode_gives_the_times_in_seconds(panel):
+    state = panel.explorer.state
+    assert state.commit((state, "units", "si")) == ""
+    asyncio.run(panel.run("start_up"))
+    si = state.si
+    # T = rho U0 H / P0 with the bulk density rho = phi_max rho_s (muI_core.transient's unit).
+    T = state.rheology.phi_max * si.rho_s * si.U0 * si.H / si.P0
+    r = panel.result
+    assert f"time_to_steady = {r.time_to_steady * T:.3g} s" in panel.status.object
+    assert f"t = {r.t[0] * T:.3g} s" in panel.status.object
