@@ -282,6 +282,11 @@ class TransientPanel(pn.viewable.Viewer):
     def __panel__(self):
         return self.card
 
+    @property
+    def figures(self) -> list:
+        """The panel's Bokeh figures (the sweep plots), e.g. for presentation mode."""
+        return [plot.figure for plot in self.sweeps.values()]
+
     # ---------------------------------------------------------------- the job
     def job(self, kind: str) -> Job:
         """The computation ``kind`` of the explorer's current inputs (raises if it has none)."""
