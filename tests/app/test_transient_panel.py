@@ -221,3 +221,11 @@ def test_si_mode_gives_the_times_in_seconds(panel):
     r = panel.result
     assert f"time_to_steady = {r.time_to_steady * T:.3g} s" in panel.status.object
     assert f"t = {r.t[0] * T:.3g} s" in panel.status.object
+    # The frame is drawn in the steady profile's axes (mm, m/s): at t = 2 time_to_steady it
+    # lies within 1 % of the plotted steady profile.
+    panel.player.value = r.t.size - 1
+    profiles = panel.explorer.profiles
+    y, u = (np.asarray(profiles.transient.data[k]) for k in ("y", "u"))
+    steady_y, steady_u = (np.asarray(profiles.source.data[k]) for k in ("y", "u"))
+    assert y[-1] == pytest.approx(steady_y[-1]) and y[-1] == pytest.approx(si.H * 1e3)
+    assert np.max(np.abs(u - np.interp(y, steady_y, steady_u))) <= 0.011 * np.max(steady_u)
