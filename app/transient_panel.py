@@ -39,13 +39,13 @@ from collections.abc import Callable
 import numpy as np
 import panel as pn
 import param
-from bokeh.layouts import gridplot
 from bokeh.models import ColumnDataSource, Range1d, Span
 from bokeh.plotting import figure
 from panel.io.state import set_curdoc
 
 import muI_core as core
 from app import markup
+from app.page_layout import figure_grid
 from app.plots import COLORS, TOOLS
 from app.solution import error_text
 from app.views import VIEWS
@@ -167,7 +167,7 @@ class _SweepPlot:
         self.point = ColumnDataSource(data={"x": [], "t": []}, name=f"{tag}_point")
         self.marker = Span(location=q.default, dimension="height", line_color=COLORS["ref"],
                            line_dash="dashed", name=f"{tag}_current")
-        fig = figure(height=230, sizing_mode="stretch_width", min_width=300, tools=TOOLS,
+        fig = figure(height=230, sizing_mode="stretch_width", tools=TOOLS,
                      x_axis_type=self.x_type, y_axis_type="log",
                      x_range=Range1d(*q.softbounds), y_range=Range1d(0.1, 10.0),
                      x_axis_label=q.label, y_axis_label="time to steady state t*",
@@ -180,13 +180,10 @@ class _SweepPlot:
         fig.legend.location = "top_left"
         fig.legend.background_fill_alpha = 0.7
         self.figure = fig
-        # In a gridplot, as every figure of the page: a bare figure in a Bokeh pane takes the
-        # pane's properties and, in Panel 1.9 / Bokeh 3.9, stops the page's layout from
-        # re-rendering (controls shown later stay empty). Shown or hidden as a Column.
-        self.pane = pn.Column(
-            pn.pane.Bokeh(gridplot([[fig]], toolbar_location="right", merge_tools=True,
-                                   sizing_mode="stretch_width"), sizing_mode="stretch_width"),
-            sizing_mode="stretch_width", visible=False, css_classes=[f"{tag}-plot"])
+        # In the page's figure grid (app.page_layout), as the views' figures; shown or hidden
+        # as a Column.
+        self.pane = pn.Column(figure_grid([fig]), sizing_mode="stretch_width", visible=False,
+                              css_classes=[f"{tag}-plot"])
 
     def show(self, x: np.ndarray, t: np.ndarray) -> None:
         """Plot ``t`` against ``x`` (a sweep), ranges fitted with a margin."""
@@ -249,7 +246,8 @@ class TransientPanel(pn.viewable.Viewer):
                     self.stop_inputs[q.name] = box
         self.player = pn.widgets.Player(start=0, end=1, value=0, interval=FRAME_INTERVAL,
                                         loop_policy="once", show_loop_controls=False,
-                                        visible=False, width=420, scale_buttons=0.8,
+                                        visible=False, sizing_mode="stretch_width",
+                                        max_width=420, min_width=200, scale_buttons=0.8,
                                         css_classes=["transient-player"])
         self.player.param.watch(self._on_frame, "value")
         self.status = pn.pane.HTML("", disable_math=True, css_classes=["transient-status"],
@@ -269,12 +267,14 @@ class TransientPanel(pn.viewable.Viewer):
             if name is not None and name not in self.sweeps:
                 self.sweeps[name] = _SweepPlot(core.CONFIGURATIONS[key].number(name))
         self.sweep_note = pn.pane.HTML("", disable_math=True, css_classes=["transient-sweep"],
-                                       margin=(0, 10), styles={"font-size": "13px"})
+                                       margin=(0, 10), styles={"font-size": "13px"},
+                                       sizing_mode="stretch_width")
         controls = pn.FlexBox(*self.buttons.values(), *self.stop_inputs.values(), self.player,
-                              align_items="center", sizing_mode="stretch_width")
+                              self.sweep_button, align_items="center",
+                              sizing_mode="stretch_width")
         self.card = pn.Card(
             controls, self.message, self.status,
-            pn.Row(self.sweep_button, self.sweep_note, sizing_mode="stretch_width"),
+            self.sweep_note,
             *(plot.pane for plot in self.sweeps.values()),
             title="Start-up and stopping (u(y, t))", collapsed=False,
             sizing_mode="stretch_width", css_classes=["transient-card"], margin=(5, 5))

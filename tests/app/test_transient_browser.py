@@ -87,7 +87,10 @@ def test_another_session_is_served_while_a_sweep_computes(server, chromium):
         # B's change was painted while A's 16 start-ups were still running.
         assert a.source("transient_sweep_beta")["x"] == []
         wait_text(a.page, ".transient-sweep", "16 start-ups|1[2-5] start-ups", timeout=30_000)
-        assert len(a.source("transient_sweep_beta")["x"]) >= 12
+        # (the data may arrive after the note: Panel sends a pane's change at once, Bokeh a
+        # source's change when the callback ends)
+        a.page.wait_for_function("() => Bokeh.documents[0].get_model_by_name("
+                                 "'transient_sweep_beta').data.x.length >= 12", timeout=10_000)
     finally:
         for bp in (a, b):
             bp.page.close()
