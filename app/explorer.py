@@ -41,6 +41,7 @@ from app.presentation import Presentation  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
+from app.transient_panel import TransientPanel  # noqa: E402
 from app.updates import set_changed  # noqa: E402
 from app.url import bind_url  # noqa: E402
 from app.views import VIEWS  # noqa: E402
@@ -208,14 +209,15 @@ class Explorer(pn.viewable.Viewer):
         self.history_slot = pn.Column(width=0, height=0, margin=0)  # app.url's component
         self.lessons = LessonPanel(self)  # its ?lesson=&step= are read by sync_with_url
         self.copy_python = CopyAsPython(self)
+        self.transient = TransientPanel(self)  # start-up / stop animations, off the loop
         self.presentation = Presentation(  # its ?present=1 is read by sync_with_url
             self.sidebar, self._figures,
             [self.status, self.lessons.text, self.lessons.answer, self.lessons.position,
              *(contents[0] for contents in self._view_contents.values())])  # the views' titles
         self.main = pn.Column(self.history_slot, self.presentation, self.lessons,
                               self.url_alert, self.message, self.status, self.profile_pane,
-                              self.nonlocal_panel.pane, *self.view_panes.values(),
-                              self.copy_python, self.equations,
+                              self.nonlocal_panel.pane, self.transient,
+                              *self.view_panes.values(), self.copy_python, self.equations,
                               sizing_mode="stretch_width", css_classes=["main-column"])
         self._layout = page_row(self.sidebar, self.main)
 
@@ -225,7 +227,7 @@ class Explorer(pn.viewable.Viewer):
     def _figures(self) -> list:
         """Every Bokeh figure of the page: the profiles and the extra views."""
         return [*self.profiles.figures, *self.nonlocal_panel.figures,
-                *(f for v in self.views.values() for f in v.figures)]
+                *(f for v in self.views.values() for f in v.figures), *self.transient.figures]
 
     def page(self) -> pn.Tabs:
         """The explorer and, in a second tab built only when first opened, the paper figures."""

@@ -17,6 +17,7 @@ Each step's state is applied by :meth:`app.state.ExplorerState.commit` (all or n
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Mapping
 
@@ -317,6 +318,9 @@ class LessonPanel(pn.viewable.Viewer):
         self._render_text()
         if highlight is not None and highlight.view:
             self.scroller.show(f"{highlight.view}-view")  # the view pane's class (explorer)
+        transient = getattr(self.explorer, "transient", None)  # app.transient_panel
+        if self.runner is not None and self.runner.step.action and transient is not None:
+            pn.state.execute(functools.partial(transient.run, self.runner.step.action))
 
     def _show_answer(self) -> None:
         self.answer.visible = True

@@ -96,6 +96,9 @@ class ConfigurationView:
     nonlocal_status : callable
         ``nonlocal_status(nonlocal_result, local_result, numbers, rheology) -> Status``:
         the sentences of the nonlocal model (:mod:`app.nonlocal_status`).
+    transient_sweep : str or None
+        The number (a name of the entry's ``numbers``) that the plot of the start-up's
+        ``time_to_steady`` sweeps (:mod:`app.transient_panel`); ``None``: no such plot.
     """
 
     label: str
@@ -110,6 +113,7 @@ class ConfigurationView:
     legend_locations: Mapping[str, str] = dataclasses.field(
         default_factory=lambda: {"u": "bottom_right", "phi": "bottom_left"})
     nonlocal_status: Callable[..., status.Status] = nonlocal_status.generic
+    transient_sweep: str | None = None
 
 
 #: The app registry: the same keys as :data:`muI_core.CONFIGURATIONS`.
@@ -122,6 +126,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
                        "creep": "creeping bed"},
         extra_views=(RegimeMap,),
         nonlocal_status=nonlocal_status.plane_shear,
+        transient_sweep="Lambda",
     ),
     "poiseuille": ConfigurationView(
         label="Poiseuille",
@@ -137,6 +142,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
         extra_views=(NonlocalBetaView,),
         legend_locations={"u": "center_left", "phi": "center_left"},
         nonlocal_status=nonlocal_status.poiseuille,
+        transient_sweep="beta",
     ),
     "inclined_plane": ConfigurationView(
         label="inclined plane",
@@ -150,5 +156,6 @@ VIEWS: Mapping[str, ConfigurationView] = {
         extra_views=(NonlocalFlowRuleView,),
         legend_locations={"u": "bottom_right", "phi": "top_left"},
         nonlocal_status=nonlocal_status.inclined_plane,
+        transient_sweep="theta",
     ),
 }

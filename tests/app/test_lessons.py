@@ -93,6 +93,12 @@ def _ngf_h_stop(s):
 
 def _incline(s, solver=core.inclined_plane, **kw):
     return solver(s.numbers.theta, s.numbers.Lambda, _rheology(s), **kw)
+def _transient(s, kind):
+    """The start-up or stop of the step's configuration, with the solvers' own defaults
+    (n = 201, as the app's panel; the stop's extra inputs at the registry's defaults)."""
+    entry = core.CONFIGURATIONS[s.configuration]
+    numbers = {q.name: getattr(s.numbers, q.name) for q in entry.numbers}
+    return entry.run(kind=kind, rheology=_rheology(s), **numbers)
 
 
 #: Each quantity a lesson may quote, computed with muI_core at the step's state.
@@ -132,6 +138,11 @@ COMPUTE = {
     # Pouliquen's flow rule Fr = beta h/h_stop (beta = 0.136 for glass beads)
     "pouliquen_froude": lambda s: core.POULIQUEN_GLASS_BEADS.beta * s.numbers.Lambda
     / _pouliquen_h_stop(s),
+    "time_to_steady": lambda s: _transient(s, "start_up").time_to_steady,
+    # In the unit of one grain, rho U0 d / P0 = T / Lambda (T = rho U0 H / P0, H = Lambda d).
+    "Lambda_time_to_steady": lambda s: s.numbers.Lambda * _transient(s, "start_up")
+    .time_to_steady,
+    "t_stop": lambda s: _transient(s, "stop").t_stop,
 }
 
 #: A number in running text: not part of a symbol (U0, I0, 2μs, √(2...), β²/2).
@@ -140,8 +151,12 @@ NUMBER = re.compile(r"(?<![\w.^/²])(\d+(?:\.\d+)?)(?![\w(/²])")
 REFERENCE = re.compile(r"\b(?:Sect|Eqs?|Fig)\.\s*\d+(?:\.\d+)?(?:-\d+(?:\.\d+)?)?")
 
 
-def test_there_are_five_to_seven_lessons_each_with_steps():
-    assert 5 <= len(LESSONS) <= 7
+def test_the_lessons_the_issue_names_exist_each_with_steps():
+    # issue 12: a shear band appears, why a plug, when the fit fails, the channel that does
+    # not flow, creep the local model misses, how long until steady, h_stop on a slope
+    assert {"shear_band", "why_plug", "fit_fails", "channel_does_not_flow", "creep",
+            "start_up", "h_stop"} <= set(LESSONS)
+    assert len({lesson.order for lesson in LESSONS.values()}) == len(LESSONS)  # one order each
     assert {p.stem for p in LESSON_DIR.glob("*.toml")} == set(LESSONS)
     assert all(len(lesson.steps) >= 3 for lesson in LESSONS.values())
     assert set(COMPUTE) == QUANTITIES
@@ -234,6 +249,8 @@ HEADER = 'title = "T"\nsummary = "S"\n'
     (HEADER + GOOD_STEP.replace('notice = "n"', 'notice = "  "'), r"field `notice` is empty"),
     (HEADER + GOOD_STEP.replace('notice = "n"', "notice = 3"), r"`notice` must be a str"),
     (HEADER + "steps = []\n", r"bad\.toml: field `steps` is empty"),
+    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\naction = "explode"'),
+     r"field `action` = 'explode' is not one of start_up, stop"),
     (HEADER + GOOD_STEP.replace('title = "One"', 'title = "One'), r"bad\.toml: not valid TOML"),
 ])
 def test_an_invalid_lesson_file_is_an_error_naming_file_step_and_field(tmp_path, text,
