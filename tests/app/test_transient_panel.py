@@ -8,6 +8,7 @@ against independent solutions in tests/test_transient.py.
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import threading
 
 import numpy as np
@@ -17,6 +18,13 @@ import muI_core as core
 from app import transient_panel as tp
 from app.explorer import Explorer
 from app.views import VIEWS
+
+
+def _run(coroutine):
+    """``asyncio.run`` in a thread of its own: earlier tests (Playwright's sync API) may leave
+    an event loop running in the main thread, where ``asyncio.run`` refuses to start."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(asyncio.run, coroutine).result()
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +81,7 @@ def test_the_job_runs_in_the_pool_while_the_loop_keeps_running(panel, monkeypatc
         gate.release.set()
         assert await task is True
 
-    asyncio.run(scenario())
+    _run(scenario())
     assert len(gate.threads) == 1 and gate.threads[0].startswith("muI-transient")
     reference = core.start_up_plane_shear(20.0, 0.158, 0.00736)  # the page's defaults
     r = panel.result
@@ -91,7 +99,7 @@ def test_the_job_runs_in_the_pool_while_the_loop_keeps_running(panel, monkeypatc
 
 def test_an_input_change_cancels_the_job_and_removes_the_line(panel, monkeypatch):
     explorer, state = panel.explorer, panel.explorer.state
-    asyncio.run(panel.run("start_up"))  # an animation of the defaults is shown
+    _run(panel.run("start_up"))  # an animation of the defaults is shown
     assert explorer.profiles.transient_line.visible
     gate = Gate()
     monkeypatch.setattr(tp, "transient", gate)
@@ -105,7 +113,7 @@ def test_an_input_change_cancels_the_job_and_removes_the_line(panel, monkeypatch
         gate.release.set()
         await task
 
-    asyncio.run(scenario())
+    _run(scenario())
     # The job of Lambda = 30 finished, its outcome was dropped: nothing of it is drawn.
     assert panel.result is None and panel.kind is None
     assert list(explorer.profiles.transient.data["u"]) == []
@@ -114,7 +122,7 @@ def test_an_input_change_cancels_the_job_and_removes_the_line(panel, monkeypatch
 
 
 def test_a_refused_change_keeps_the_animation(panel):
-    asyncio.run(panel.run("start_up"))
+    _run(panel.run("start_up"))
     state = panel.explorer.state
     shown = panel.result
     assert state.commit((state.numbers, "Lambda", -1.0)) != ""  # refused: nothing changed
@@ -123,12 +131,12 @@ def test_a_refused_change_keeps_the_animation(panel):
 
 def test_results_are_cached_per_parameter_set(panel):
     tp.transient.cache_clear()
-    asyncio.run(panel.run("stop"))
+    _run(panel.run("stop"))
     first = panel.result
     state = panel.explorer.state
     state.commit((state.numbers, "Lambda", 30.0))
     state.commit((state.numbers, "Lambda", 20.0))
-    asyncio.run(panel.run("stop"))
+    _run(panel.run("stop"))
     assert panel.result is first and tp.transient.cache_info().hits == 1
     reference = core.stop_plane_shear(20.0, 0.158, 0.00736)
     assert first.t_stop == pytest.approx(reference.t_stop, rel=1e-12)
@@ -140,7 +148,7 @@ def test_an_error_of_the_core_is_a_message_and_nothing_else_changes(panel):
     assert state.commit((state, "configuration", "inclined_plane"),
                         (state.numbers, "theta", 40.0)) == ""  # no steady state: shown
     before = (state.query(), dict(profiles.source.data), panel.explorer.status.object)
-    asyncio.run(panel.run("start_up"))
+    _run(panel.run("start_up"))
     text = panel.message.object
     assert panel.message.visible and "theta" in text and "&lt; 32.76" in text  # escaped
     assert "<" not in text.replace("<p>", "").replace("</p>", "")
@@ -153,12 +161,12 @@ def test_the_stop_input_is_the_registry_s_and_moving_it_cancels(panel):
     state.commit((state, "configuration", "inclined_plane"))
     box = panel.stop_inputs["theta_stop"]
     assert box.visible and box.value == 15.0
-    asyncio.run(panel.run("stop"))
+    _run(panel.run("stop"))
     assert panel.result.t_stop == pytest.approx(
         core.stop_inclined_plane(25.0, 20.0, theta_stop=15.0).t_stop, rel=1e-12)
     box.value = 10.0
     assert panel.result is None
-    asyncio.run(panel.run("stop"))
+    _run(panel.run("stop"))
     assert panel.result.t_stop == pytest.approx(
         core.stop_inclined_plane(25.0, 20.0, theta_stop=10.0).t_stop, rel=1e-12)
     state.commit((state, "configuration", "plane_shear"))
@@ -184,7 +192,7 @@ def test_every_configuration_gets_its_buttons_and_sweep_from_the_registries(pane
 def test_the_sweep_is_the_core_s_time_to_steady_across_the_number(panel):
     state = panel.explorer.state
     state.commit((state, "configuration", "poiseuille"), (state.numbers, "beta", 1.0))
-    assert asyncio.run(panel.sweep()) is True
+    assert _run(panel.sweep()) is True
     x, t = (np.asarray(panel.sweeps["beta"].source.data[k]) for k in ("x", "t"))
     r = core.GLASS_BEADS
     lo, hi = np.sqrt(2 * r.mu_s), np.sqrt(2 * r.mu_2)  # the channel's flow window
@@ -204,7 +212,11 @@ def test_the_sweep_is_the_core_s_time_to_steady_across_the_number(panel):
 
 def test_a_lesson_step_with_an_action_starts_it(explorer):
     explorer.transient.cancel()
-    assert explorer.lessons.read_url({"lesson": "start_up", "step": "4"}) == []
+    # (in a thread of its own: outside a server pn.state.execute schedules the job on the
+    # thread's running loop, and Playwright's sync API may have left one in the main thread)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        opened = pool.submit(explorer.lessons.read_url, {"lesson": "start_up", "step": "4"})
+        assert opened.result() == []
     reference = core.stop_plane_shear(20.0, 0.158, 0.00736)
     assert explorer.transient.kind == "stop"
     assert explorer.transient.result.t_stop == pytest.approx(reference.t_stop, rel=1e-12)
@@ -214,7 +226,7 @@ def test_a_lesson_step_with_an_action_starts_it(explorer):
 def test_si_mode_gives_the_times_in_seconds(panel):
     state = panel.explorer.state
     assert state.commit((state, "units", "si")) == ""
-    asyncio.run(panel.run("start_up"))
+    _run(panel.run("start_up"))
     si = state.si
     # T = rho U0 H / P0 with the bulk density rho = phi_max rho_s (muI_core.transient's unit).
     T = state.rheology.phi_max * si.rho_s * si.U0 * si.H / si.P0
