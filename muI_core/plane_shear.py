@@ -167,7 +167,18 @@ _GAUSS = ((0.5 - 0.5 * math.sqrt(0.6), 5.0), (0.5, 8.0), (0.5 + 0.5 * math.sqrt(
 
 
 def _gauss_start(Lambda, alpha, el, kappa, I0, law):
-    """Starting rho_b for _full_gap_state: u*(1) = 1 with Gauss quadrature in y* (no H).
+    """Starting rho_b for _full_gap_state (see :func:`_gauss_estimate`), or 0.5 where the
+    estimate is not a positive finite number (Lambda I0 or alpha/Lambda outside double
+    precision: the bracketed solve then starts mid-bracket)."""
+    try:
+        rho_b = _gauss_estimate(Lambda, alpha, el, kappa, I0, law)
+    except ZeroDivisionError:
+        return 0.5
+    return rho_b if 0.0 < rho_b < math.inf else 0.5
+
+
+def _gauss_estimate(Lambda, alpha, el, kappa, I0, law):
+    """Estimate of rho_b: u*(1) = 1 with Gauss quadrature in y* (no H).
 
     u*(1) = (Lambda/alpha) int_0^1 I sqrt(P*) dy*, with the reduced friction along
     rho P* = rho_b (1 + el) + (el/kappa) y*. With 3-point Gauss in y* this is linear in rho_b
