@@ -362,7 +362,9 @@ def sync_with_url(explorer: Explorer) -> list[str]:
 
     explorer.history_slot.objects = [bind_url(explorer.state, loc.search, show,
                                               parts=[explorer.lessons,
-                                                     explorer.presentation])]
+                                                     explorer.presentation],
+                                              sliders=[s.slider for s in
+                                                       explorer.sliders.values()])]
     return explorer.url_messages
 
 

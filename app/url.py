@@ -8,8 +8,10 @@
   lesson step's.
 * The address bar then shows the canonical query (``history.replaceState``:
   rejected values such as ``NaN`` vanish at once, no history entry is added).
-* Every applied change writes the new query. One user *gesture* (a pointer press or
-  a key press: a slider drag, a typed number with Enter, a click on Next) makes one
+* Every applied change writes the new query, except the ticks of a slider drag: the
+  query is written when the drag ends (the slider's ``value_throttled`` arrives).
+  One user *gesture* (a pointer press or a key press: a slider drag, a typed number
+  with Enter, a click on Next) makes one
   history entry: its first change is a ``pushState``, every later change until the
   next gesture a ``replaceState`` of that entry. Dragging a slider over 40 ticks thus
   leaves one entry, on the value the user let go at, and an animated lesson step
@@ -33,6 +35,7 @@ import param
 from panel.reactive import ReactiveHTML
 
 from app.state import ExplorerState, parse_query_string
+from app.widgets import ImmediateFloatSlider
 
 __all__ = ["BrowserHistory", "UrlPart", "bind_url", "canonical_search"]
 
@@ -138,18 +141,25 @@ def _read(state: ExplorerState, parts: Sequence[UrlPart], search: str, *,
 
 
 def bind_url(state: ExplorerState, search: str, on_messages: Callable[[list[str]], None],
-             parts: Sequence[UrlPart] = ()) -> BrowserHistory:
+             parts: Sequence[UrlPart] = (), sliders: Sequence[ImmediateFloatSlider] = ()
+             ) -> BrowserHistory:
     """Apply the query string ``search`` to ``state`` (and ``parts``), keep the URL in sync.
 
     ``on_messages`` receives the readable problems of the URL read at load and at
-    every Back/Forward. Returns the component to put into the page.
+    every Back/Forward. While one of ``sliders`` is dragged (``moving``) the URL
+    waits: it is written once, when the drag ends, with the value let go at (the
+    history entry a drag makes holds that value anyway), which saves the server a
+    URL message per tick. Returns the component to put into the page.
     """
     on_messages(_read(state, parts, search, from_defaults=False))
     history = BrowserHistory(search=canonical_search(state, parts))
 
     def changed(*events) -> None:
-        if not state.in_transaction:
+        if not state.in_transaction and not any(s.moving for s in sliders):
             history.search = canonical_search(state, parts)
+
+    for slider in sliders:
+        slider.on_settle(changed)
 
     def popped(event) -> None:
         on_messages(_read(state, parts, history.popped, from_defaults=True))

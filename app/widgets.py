@@ -96,6 +96,23 @@ class ImmediateFloatSlider(pn.widgets.FloatSlider):
     def __init__(self, **params) -> None:
         super().__init__(**params)
         self._last_scheduled = -math.inf
+        #: A browser gesture is under way: its ``value`` arrived, its ``value_throttled``
+        #: (sent when the handle is let go, or with the value of a click or key press)
+        #: not yet.
+        self.moving = False
+        self._on_settle: list[Callable[[], None]] = []
+
+    def on_settle(self, callback: Callable[[], None]) -> None:
+        """Call ``callback()`` when a gesture ends (its ``value_throttled`` has arrived)."""
+        self._on_settle.append(callback)
+
+    def _process_events(self, events: dict[str, typing.Any]) -> None:
+        settles = "value_throttled" in events
+        self.moving = not settles and ("value" in events or self.moving)
+        super()._process_events(events)
+        if settles:
+            for callback in self._on_settle:
+                callback()
 
     @property
     def _priority_changes(self) -> list[str]:

@@ -83,6 +83,28 @@ def test_a_slider_move_does_not_touch_the_process_wide_busy_flag(monkeypatch):
     assert len(added) == 1 and stock.value == 0.7
 
 
+def test_the_url_waits_for_the_end_of_a_drag_then_holds_the_value_let_go_at():
+    from app.explorer import Explorer
+    from app.url import bind_url
+
+    explorer = Explorer()
+    sliders = {name: s.slider for name, s in explorer.sliders.items()}
+    history = bind_url(explorer.state, "", lambda messages: None, sliders=list(sliders.values()))
+    start = history.search
+    drag = sliders["Lambda"]
+    for x in (0.5, 0.6, 0.7):  # ticks of a drag: the state follows, the URL waits
+        drag._process_events({"value": x})
+        assert history.search == start and drag.moving
+    assert explorer.state.numbers.Lambda == pytest.approx(10**0.7, rel=1e-3)
+    drag._process_events({"value_throttled": 0.7})  # let go
+    assert not drag.moving and "Lambda=5.012" in history.search
+    # A click sends both at once: written at once; so is a change from elsewhere.
+    drag._process_events({"value": 0.0, "value_throttled": 0.0})
+    assert "Lambda=1.0&" in history.search
+    explorer.state.commit((explorer.state.numbers, "alpha", 0.2))
+    assert "alpha=0.2&" in history.search
+
+
 @pytest.mark.parametrize("text", ["<b>Flowing</b> layer", "a < b & c", "<script>x</script>"])
 def test_html_text_shows_what_panels_html_pane_shows(text):
     ours, stock = HTMLText("", disable_math=True), pn.pane.HTML("", disable_math=True)
