@@ -32,8 +32,8 @@ from bokeh.models import CustomJSTickFormatter
 
 from app.updates import set_changed
 
-__all__ = ["HTMLText", "ImmediateFloatSlider", "ParameterSlider", "ParameterInput", "bind_choice",
-           "direct_commit"]
+__all__ = ["HTMLText", "ImmediateFloatSlider", "NumberBox", "ParameterSlider", "ParameterInput",
+           "bind_choice", "direct_commit"]
 
 _LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
 
@@ -75,7 +75,27 @@ def bind_choice(widget: pn.widgets.Widget, owner: param.Parameterized, pname: st
     return widget
 
 
-class ImmediateFloatSlider(pn.widgets.FloatSlider):
+class _DesignOnlyForStyles:
+    """Mixin: a change that is not of ``stylesheets`` skips the design's parameters.
+
+    On every parameter change Panel computes the parameters of the page's design (its
+    theme: modifiers of every property, stylesheets) for the model (``Reactive.
+    _update_properties``, Panel 1.9) only to prepend its stylesheets when the change is
+    of ``stylesheets``; for a value it sends the same properties without them
+    (``Syncable._update_properties``), ~0.4 ms of server time less per change.
+    """
+
+    def _update_properties(self, *events: param.parameterized.Event, doc) -> dict:
+        if any(event.name == "stylesheets" for event in events):
+            return super()._update_properties(*events, doc=doc)
+        return self._process_param_change({event.name: event.new for event in events})
+
+
+class NumberBox(_DesignOnlyForStyles, pn.widgets.FloatInput):
+    """Panel's ``FloatInput`` that follows a slider at the cost of its value only."""
+
+
+class ImmediateFloatSlider(_DesignOnlyForStyles, pn.widgets.FloatSlider):
     """Panel's ``FloatSlider`` whose isolated value changes skip Panel's batching delay.
 
     Panel holds every browser change of a widget for ``_debounce`` (50 ms) before its
@@ -174,7 +194,7 @@ class ParameterSlider(pn.viewable.Viewer):
             step=(self._end - self._start) / steps, value=self._to_slider(getattr(owner, pname)),
             format=fmt, show_value=False, sizing_mode="stretch_width", margin=(5, 5, 5, 10),
             css_classes=[f"{key}-slider"])
-        self.input = pn.widgets.FloatInput(
+        self.input = NumberBox(
             value=getattr(owner, pname), width=105, margin=(18, 5, 5, 5),
             css_classes=[f"{key}-input"], format="0.[0000]")
         self._syncing = False
@@ -271,7 +291,7 @@ class ParameterInput(pn.viewable.Viewer):
         super().__init__(**params)
         self.owner, self.pname, self.commit = owner, pname, commit
         p = owner.param[pname]
-        self.input = pn.widgets.FloatInput(
+        self.input = NumberBox(
             label=label, value=getattr(owner, pname), step=p.step or 0.01,
             width=width, css_classes=[f"{key or pname}-input"], format=fmt,
             description=p.doc)

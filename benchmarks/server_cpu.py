@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import cProfile
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -66,11 +67,12 @@ async def _cpu_per_move(server: serving.Server, target: Target, moves: int,
         await session.close()
 
 
-def measure(moves: int = 200, gap: float = 0.03, extra: tuple[str, ...] = ()) -> dict:
-    """CPU ms per move of the explorer and of the bare page, one server, one run."""
+def measure(moves: int = 200, gap: float = 0.03, rounds: int = 2,
+            extra: tuple[str, ...] = ()) -> dict:
+    """CPU ms per move of the explorer and of the bare page, one server, interleaved."""
     with serving.serve(extra=extra, scripts=["benchmarks/floor_app.py"]) as server:
         out = {}
-        for target in (FLOOR, EXPLORER, FLOOR):
+        for target in [FLOOR, *[EXPLORER, FLOOR] * rounds]:
             ms, idle = asyncio.run(_cpu_per_move(server, target, moves, gap))
             out.setdefault(target.label, []).append((ms, idle))
         return out
@@ -105,6 +107,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=200)
     ap.add_argument("--gap", type=float, default=0.03, help="pause after each reply [s]")
+    ap.add_argument("--rounds", type=int, default=2, help="explorer runs, between bare ones")
     ap.add_argument("--profile", metavar="OUT", help="profile the server (explorer only)")
     args = ap.parse_args()
     if not 0 < args.moves <= MAX_MOVES:
@@ -112,11 +115,14 @@ def main() -> None:
     if args.profile:
         _profile(args)
         return
-    res = measure(args.moves, args.gap)
+    res = measure(args.moves, args.gap, args.rounds)
     print(f"server CPU per slider move [ms] (net of idle), {args.moves} moves each")
     for label, runs in res.items():
-        print(f"  {label:28s} " + "  ".join(f"{ms:6.2f} (idle {idle:.1f} ms/s)"
-                                            for ms, idle in runs))
+        print(f"  {label:28s} median {statistics.median(ms for ms, _ in runs):6.2f}: "
+              + "  ".join(f"{ms:.2f}" for ms, _ in runs)
+              + f"  (idle {max(idle for _, idle in runs):.1f} ms/s)")
+    floor = statistics.median(ms for ms, _ in res[FLOOR.label])
+    print(f"  explorer / bare page: {statistics.median(ms for ms, _ in res[EXPLORER.label]) / floor:.2f}")
 
 
 def _profile(args) -> None:

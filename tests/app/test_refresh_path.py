@@ -19,7 +19,7 @@ import panel as pn
 import pytest
 from bokeh.document import Document
 
-from app.widgets import HTMLText, ImmediateFloatSlider
+from app.widgets import HTMLText, ImmediateFloatSlider, NumberBox
 
 ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
@@ -103,6 +103,29 @@ def test_the_url_waits_for_the_end_of_a_drag_then_holds_the_value_let_go_at():
     assert "Lambda=1.0&" in history.search
     explorer.state.commit((explorer.state.numbers, "alpha", 0.2))
     assert "alpha=0.2&" in history.search
+
+
+@pytest.mark.parametrize("change", [{"value": 2.5}, {"visible": False, "disabled": True},
+                                    {"stylesheets": [".bk-input { color: red; }"]}])
+def test_widgets_that_skip_the_design_send_what_panels_own_send(change):
+    ours, stock = NumberBox(value=1.0), pn.widgets.FloatInput(value=1.0)  # control
+    slider = ImmediateFloatSlider(start=0.0, end=3.0, value=1.0)
+    stock_slider = pn.widgets.FloatSlider(start=0.0, end=3.0, value=1.0)
+    for a, b in ((ours, stock), (slider, stock_slider)):
+        models = [w.get_root(Document()) for w in (a, b)]
+        for w in (a, b):
+            w.param.update(**change)
+        sent = [m.properties_with_values(include_defaults=False) for m in models]
+        for k in set(sent[0]) | set(sent[1]):
+            if k != "stylesheets":
+                assert str(sent[0].get(k)) == str(sent[1].get(k)), k
+        assert [_sheet(s) for s in sent[0]["stylesheets"]] == [
+            _sheet(s) for s in sent[1]["stylesheets"]]
+
+
+def _sheet(sheet) -> str:
+    """A stylesheet by its content (its model id differs from page to page)."""
+    return sheet if isinstance(sheet, str) else getattr(sheet, "url", None) or sheet.css
 
 
 @pytest.mark.parametrize("text", ["<b>Flowing</b> layer", "a < b & c", "<script>x</script>"])
