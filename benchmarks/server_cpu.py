@@ -121,8 +121,8 @@ def main() -> None:
         print(f"  {label:28s} median {statistics.median(ms for ms, _ in runs):6.2f}: "
               + "  ".join(f"{ms:.2f}" for ms, _ in runs)
               + f"  (idle {max(idle for _, idle in runs):.1f} ms/s)")
-    floor = statistics.median(ms for ms, _ in res[FLOOR.label])
-    print(f"  explorer / bare page: {statistics.median(ms for ms, _ in res[EXPLORER.label]) / floor:.2f}")
+    floor, ours = (statistics.median(ms for ms, _ in res[t.label]) for t in (FLOOR, EXPLORER))
+    print(f"  explorer / bare page: {ours / floor:.2f}")
 
 
 def _profile(args) -> None:
