@@ -59,9 +59,10 @@ MARK_STYLES: dict[str, dict] = {
     "static": {"fill": dict(fill_color=STATIC_FILL, fill_alpha=0.3), "edges": True,
                "legend": ""},
     "plug": {"fill": dict(fill_color=PLUG_FILL, fill_alpha=0.25), "edges": True, "legend": ""},
-    "ill_posed": {"fill": dict(fill_alpha=0.0, hatch_pattern="/", hatch_color=COLORS["flag"],
-                               hatch_alpha=0.35, hatch_scale=10, hatch_weight=1.2),
-                  "edges": False, "legend": "ill-posed μ(I) (hatched)"},
+    # A flat translucent fill: a hatch pattern repainted on four canvases at every slider
+    # move cost ~15 ms of the browser's frame (benchmarks/browser_latency.py, README).
+    "ill_posed": {"fill": dict(fill_color=COLORS["flag"], fill_alpha=0.12),
+                  "edges": False, "legend": "ill-posed μ(I) (red band)"},
 }
 
 _PROFILE_COLUMNS = ("y", "u", "phi", "mu", "I", "u_linear", "phi_flagged")

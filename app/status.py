@@ -11,7 +11,7 @@ Examples
 --------
 >>> import muI_core as core
 >>> print(ill_posed_note(core.inclined_plane(21.0, 20.0)))
-<br>⚠ 100% of the flowing layer is ill-posed (hatched; I < 0.0194 or I > 0.852): ...
+<br>⚠ 100% of the flowing layer is ill-posed (red band; I < 0.0194 or I > 0.852): ...
 """
 
 from __future__ import annotations
@@ -128,7 +128,7 @@ def ill_posed_note(result: core._results.FlowResult) -> str:
     where = ("no I is well-posed with this law" if window.empty else
              f"I < {window.I_min:.3g} or I > {window.I_max:.3g}")
     shown = "< 1%" if share < 0.005 else f"{share:.0%}"
-    return (f"<br>⚠ {shown} of the flowing layer is ill-posed (hatched; {where}): there μ(I) "
+    return (f"<br>⚠ {shown} of the flowing layer is ill-posed (red band; {where}): there μ(I) "
             "amplifies short waves without bound, so do not trust the profile there.")
 
 

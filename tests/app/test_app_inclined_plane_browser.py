@@ -47,7 +47,7 @@ def test_inclined_plane_through_its_window(server, page):
     assert "at rest" in wait_text(p, MESSAGE, "at rest")
     assert all(u == 0 for u in page.source("profile")["u"])
     assert page.source("region_static") == {"y0": [0], "y1": [1]}
-    # Just above theta_s: flowing, I = 0.002, ill-posed across the layer (hatched).
+    # Just above theta_s: flowing, I = 0.002, ill-posed across the layer (red band).
     set_input(p, ".theta-input", 21)
     wait_status(p, "100% of the flowing layer is ill-posed")
     assert page.source("region_ill_posed") == {"y0": [0], "y1": [1]}

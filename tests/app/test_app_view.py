@@ -301,7 +301,7 @@ def test_moving_theta_through_the_window(explorer):
     assert "At rest" in explorer.status.object and explorer.message.visible
     assert regions["static"].data["y0"] == [0.0] and regions["static"].data["y1"] == [1.0]
     assert np.all(np.asarray(explorer.profiles.source.data["u"]) == 0)
-    box.value = 21.0  # I = 0.002: below the well-posed window, the whole layer is hatched
+    box.value = 21.0  # I = 0.002: below the well-posed window, the whole layer is a red band
     assert regions["ill_posed"].data == {"y0": [0.0], "y1": [1.0]}
     assert regions["static"].data["y0"] == [] and "ill-posed" in explorer.status.object
     box.value = 25.0
