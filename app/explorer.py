@@ -34,12 +34,14 @@ import muI_core as core  # noqa: E402
 from app import markup, sessions  # noqa: E402
 from app.equations import EQUATIONS_MARKDOWN  # noqa: E402
 from app.lesson_panel import LessonPanel  # noqa: E402
+from app.nonlocal_panel import NonlocalPanel  # noqa: E402
 from app.page_layout import SIDEBAR_WIDTH, figure_grid, page_row  # noqa: E402
 from app.plots import ProfileFigures  # noqa: E402
 from app.presentation import Presentation  # noqa: E402
 from app.snippet_panel import CopyAsPython  # noqa: E402
 from app.solution import Solution  # noqa: E402
 from app.state import ExplorerState  # noqa: E402
+from app.transient_panel import TransientPanel  # noqa: E402
 from app.updates import set_changed  # noqa: E402
 from app.url import bind_url  # noqa: E402
 from app.views import VIEWS  # noqa: E402
@@ -80,6 +82,7 @@ class Explorer(pn.viewable.Viewer):
         self.views = {cls.name: cls(s) for key in core.CONFIGURATIONS
                       for cls in VIEWS[key].extra_views}
         self._build_widgets()
+        self.nonlocal_panel = NonlocalPanel(self)  # the model switch and the log view
         self._build_layout()
         # Direct assignments (tests, scripts) redraw at once; a change through
         # state.commit redraws once, when its revision moves (see _refresh).
@@ -163,7 +166,8 @@ class Explorer(pn.viewable.Viewer):
             css_classes=["rheology-card"])
         self.sidebar = pn.Column(
             pn.pane.Markdown("## μ(I) explorer\nExact steady μ(I) flows", margin=(0, 10)),
-            self.configuration, self.units, *self.sliders.values(), self.si_card, rheology_card,
+            self.configuration, self.units, *self.sliders.values(), self.nonlocal_panel.controls,
+            self.si_card, rheology_card,
             pn.Row(self.reset_button, self.download),
             width=SIDEBAR_WIDTH, styles={"background": "#f5f6f8", "border-radius": "6px"},
             css_classes=["sidebar"], scroll=False)
@@ -205,12 +209,14 @@ class Explorer(pn.viewable.Viewer):
         self.history_slot = pn.Column(width=0, height=0, margin=0)  # app.url's component
         self.lessons = LessonPanel(self)  # its ?lesson=&step= are read by sync_with_url
         self.copy_python = CopyAsPython(self)
+        self.transient = TransientPanel(self)  # start-up / stop animations, off the loop
         self.presentation = Presentation(  # its ?present=1 is read by sync_with_url
             self.sidebar, self._figures,
             [self.status, self.lessons.text, self.lessons.answer, self.lessons.position,
              *(contents[0] for contents in self._view_contents.values())])  # the views' titles
         self.main = pn.Column(self.history_slot, self.presentation, self.lessons,
                               self.url_alert, self.message, self.status, self.profile_pane,
+                              self.nonlocal_panel.pane, self.transient,
                               *self.view_panes.values(), self.copy_python, self.equations,
                               sizing_mode="stretch_width", css_classes=["main-column"])
         self._layout = page_row(self.sidebar, self.main)
@@ -220,7 +226,8 @@ class Explorer(pn.viewable.Viewer):
 
     def _figures(self) -> list:
         """Every Bokeh figure of the page: the profiles and the extra views."""
-        return [*self.profiles.figures, *(f for v in self.views.values() for f in v.figures)]
+        return [*self.profiles.figures, *self.nonlocal_panel.figures,
+                *(f for v in self.views.values() for f in v.figures), *self.transient.figures]
 
     def page(self) -> pn.Tabs:
         """The explorer and, in a second tab built only when first opened, the paper figures."""
@@ -286,6 +293,7 @@ class Explorer(pn.viewable.Viewer):
             self.profiles.source.data = {k: [] for k in self.profiles.source.data}
             self.solution = None
             self.status.object = "<b>No profile to show</b> (see the message above)."
+        self.nonlocal_panel.show(sol, entry)
         set_changed(self.download, filename=f"muI_{key}_profiles.csv")
         # Messages.
         messages = [s.refusal] if s.refusal else []

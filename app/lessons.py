@@ -45,6 +45,7 @@ __all__ = [
     "LESSON_DIR",
     "REGIONS",
     "QUANTITIES",
+    "ACTIONS",
     "LessonError",
     "Highlight",
     "Step",
@@ -60,7 +61,8 @@ LESSON_DIR = Path(__file__).resolve().parent / "lessons"
 
 #: Parameters whose sliders move on a logarithmic scale: transitions interpolate their log.
 LOG_SCALE = frozenset(q.name for entry in core.CONFIGURATIONS.values()
-                      for q in (*entry.numbers, *entry.si_quantities) if q.scale == "log")
+                      for q in (*entry.numbers, *entry.si_quantities, *entry.nonlocal_numbers)
+                      if q.scale == "log")
 
 #: Names a step may give to numbers its text quotes (``[steps.values]``); the tests
 #: recompute each with muI_core at the step's state.
@@ -68,13 +70,20 @@ QUANTITIES = frozenset({
     "Lambda_critical", "y_c", "shear_stress", "flowing_thickness", "fit_constant",
     "asymptotic_constant", "fit_Lambda_critical", "fit_error_percent", "u_max", "u_max_linear",
     "u_max_excess_percent", "plug_half_width", "beta_min", "beta_max", "K_min", "Lambda", "beta",
+    # the nonlocal (NGF) model and the incline
+    "creep_length", "creep_decades", "nonlocal_shear_stress", "froude", "nonlocal_froude",
+    "h_stop", "h_stop_pouliquen", "pouliquen_froude",
+    "time_to_steady", "Lambda_time_to_steady", "t_stop",
 })
 
 _LESSON_FIELDS = {"title": str, "summary": str, "steps": list}
 _LESSON_OPTIONAL = {"source": str, "order": int}
 _STEP_FIELDS = {"title": str, "state": dict, "highlight": (str, list), "notice": str,
                 "question": str, "answer": str}
-_STEP_OPTIONAL = {"regime": str, "values": dict}
+_STEP_OPTIONAL = {"regime": str, "values": dict, "action": str}
+#: What a step may start once its state is shown (``action = "start_up"``): a transient of
+#: the registry (``Configuration.solver(kind)``), animated by :mod:`app.transient_panel`.
+ACTIONS = ("start_up", "stop")
 
 
 class LessonError(ValueError):
@@ -163,6 +172,23 @@ def _error_map(sol: Solution) -> Highlight | None:
                           "Λ ≈ 2.2 √(α/ε) (paper Eq. 22) at the marked (α, ε)")
 
 
+def _creep(sol: Solution) -> Highlight | None:
+    r = sol.nonlocal_result
+    if r is None or not r.regions()["creep"].any():
+        return None
+    y = r.y[r.regions()["creep"]]
+    return Highlight(kind="y_band", bottom=float(y[0]), top=float(y[-1]),
+                     text=f"the creeping zone, {y[0]:.3f} ≤ y* ≤ {y[-1]:.3f} (purple), "
+                          "and the log view below the profiles")
+
+
+def _h_stop(sol: Solution) -> Highlight | None:
+    if sol.configuration != "inclined_plane":
+        return None
+    return Highlight(kind="none", text="the flow-rule view: h_stop(θ)/d measured by Pouliquen "
+                                       "(orange) and, in the nonlocal model, of NGF (purple)")
+
+
 #: Named regions and lines a step can highlight: name -> resolver (None: absent here).
 REGIONS: Mapping[str, Callable[[Solution], Highlight | None]] = MappingProxyType({
     "static_bed": _static_bed,
@@ -172,6 +198,8 @@ REGIONS: Mapping[str, Callable[[Solution], Highlight | None]] = MappingProxyType
     "u_max": _u_max,
     "mu_s": _mu_s,
     "error_map": _error_map,
+    "creep": _creep,
+    "h_stop": _h_stop,
 })
 
 
@@ -181,7 +209,8 @@ class Step:
 
     ``state`` maps URL parameter names to their values as strings (as a query string
     holds them); ``highlight`` is a name of :data:`REGIONS` or a ``(bottom, top)``
-    interval of y*; ``values`` names the numbers the text quotes (name -> printed text).
+    interval of y*; ``values`` names the numbers the text quotes (name -> printed text);
+    ``action`` a transient (one of :data:`ACTIONS`) the step starts once its state is shown.
     """
 
     title: str
@@ -192,6 +221,7 @@ class Step:
     answer: str
     regime: str | None = None
     values: Mapping[str, str] = dataclasses.field(default_factory=lambda: MappingProxyType({}))
+    action: str | None = None
 
     def resolve_highlight(self, solution: Solution) -> Highlight | None:
         """The highlight of this step for ``solution`` (None if the region is absent)."""
@@ -281,10 +311,13 @@ def _parse_step(raw: object, where: str) -> Step:
             raise LessonError(f"{where}: field `values.{key}` must be the number as printed "
                               "in the text, in quotes (e.g. \"9.96\")")
         values[key] = value
+    if raw.get("action", ACTIONS[0]) not in ACTIONS:
+        raise LessonError(f"{where}: field `action` = {raw['action']!r} is not one of "
+                          f"{', '.join(ACTIONS)}")
     return Step(title=raw["title"], state=MappingProxyType(state),
                 highlight=_parse_highlight(raw["highlight"], where), notice=raw["notice"],
                 question=raw["question"], answer=raw["answer"], regime=raw.get("regime"),
-                values=MappingProxyType(values))
+                values=MappingProxyType(values), action=raw.get("action"))
 
 
 def _check_step_state(step: Step, where: str) -> None:
@@ -297,6 +330,10 @@ def _check_step_state(step: Step, where: str) -> None:
     if step.regime is not None and solution.regime != step.regime:
         raise LessonError(f"{where}: field `regime` = {step.regime!r}, but this state gives "
                           f"{solution.regime!r} ({solution.message or solution.status})")
+    if step.action is not None and core.CONFIGURATIONS[state.configuration].solver(
+            step.action) is None:
+        raise LessonError(f"{where}: field `action` = {step.action!r}: {state.configuration} "
+                          "has no such transient")
     if solution.result is not None and step.resolve_highlight(solution) is None:
         raise LessonError(f"{where}: field `highlight` = {step.highlight!r} does not exist "
                           f"in this state (regime {solution.regime!r})")

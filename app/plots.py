@@ -59,6 +59,9 @@ MARK_STYLES: dict[str, dict] = {
     "static": {"fill": dict(fill_color=STATIC_FILL, fill_alpha=0.3), "edges": True,
                "legend": ""},
     "plug": {"fill": dict(fill_color=PLUG_FILL, fill_alpha=0.25), "edges": True, "legend": ""},
+    # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views
+    "creep": {"fill": dict(fill_color=Colorblind8[6], fill_alpha=0.15), "edges": True,
+              "legend": ""},
     # A flat translucent fill: a hatch pattern repainted on four canvases at every slider
     # move cost ~15 ms of the browser's frame (benchmarks/browser_latency.py, README).
     "ill_posed": {"fill": dict(fill_color=COLORS["flag"], fill_alpha=0.12),
@@ -169,6 +172,11 @@ class ProfileFigures:
         self.u_linear_line = self.fig_u.line(
             "u_linear", "y", color=COLORS["second"], line_dash="dashed",
             legend_label="linearised (Bingham)", **line)
+        # One frame u(y, t) of a start-up or stop (app.transient_panel), hidden when idle.
+        self.transient = ColumnDataSource(data={"y": [], "u": []}, name="transient")
+        self.transient_line = self.fig_u.line("u", "y", source=self.transient, line_width=3,
+                                              color=COLORS["flag"], legend_label="u(y, t)",
+                                              visible=False, name="transient_line")
         phi_line = self.fig_phi.line("phi", "y", color=COLORS["main"], **line)
         self.phi_flag_line = self.fig_phi.scatter(
             "phi_flagged", "y", source=src, color=COLORS["flag"], size=4,
@@ -235,6 +243,9 @@ class ProfileFigures:
         self.fig_phi.legend.location = "top_left"
         self.u_linear_item = next(item for item in self.fig_u.legend.items
                                   if self.u_linear_line in item.renderers)
+        self.transient_item = next(item for item in self.fig_u.legend.items
+                                   if self.transient_line in item.renderers)
+        self.transient_item.visible = False
         # x ranges that always include the reference lines (μs, μ2, Φmax and its 2 % band).
         self.fig_phi.x_range = Range1d(0.58, 0.605, name="phi_range")
         self.fig_mu.x_range = Range1d(0.0, 1.0, name="mu_range")
@@ -280,6 +291,18 @@ class ProfileFigures:
         if rheology is not None:
             self._show_references(solution, rheology)
 
+    def show_transient(self, y=None, u=None) -> None:
+        """Draw one frame ``u(y)`` of a transient over the steady profile; no arguments: hide it.
+
+        ``y``, ``u`` are dimensionless (the steady result's units), drawn in the axes of the
+        profile (scaled to mm and m/s in SI mode).
+        """
+        shown = y is not None
+        self.transient.data = {
+            "y": np.asarray(y if shown else [], dtype=float) * self.y_scale,
+            "u": np.asarray(u if shown else [], dtype=float) * self.u_scale}
+        self.transient_line.visible = self.transient_item.visible = shown
+
     def _set_ranges(self, data: dict) -> None:
         """The shared y range over the layer and the u range over both velocity profiles.
 
@@ -315,7 +338,7 @@ class ProfileFigures:
             set_changed(hover, tooltips=tips, formatters=form)
 
     def _show_regions(self, solution, view) -> None:
-        y = np.asarray(solution.profile["y"])
+        y = np.asarray(solution.region_y)
         edges, label = [], None
         for name, mask in solution.regions().items():
             y0, y1 = intervals(y, mask)

@@ -162,6 +162,55 @@ class PlaneShearResult(FlowResult):
                 f"Lambda_critical={self.Lambda_critical:.6g}, n={self.y.size})")
 
 
+#: 3-point Gauss-Legendre on [0, 1]: nodes and weights (times 18).
+_GAUSS = ((0.5 - 0.5 * math.sqrt(0.6), 5.0), (0.5, 8.0), (0.5 + 0.5 * math.sqrt(0.6), 5.0))
+
+
+def _gauss_start(Lambda, alpha, el, kappa, I0, law):
+    """Starting rho_b for _full_gap_state: u*(1) = 1 with Gauss quadrature in y* (no H).
+
+    u*(1) = (Lambda/alpha) int_0^1 I sqrt(P*) dy*, with the reduced friction along
+    rho P* = rho_b (1 + el) + (el/kappa) y*. With 3-point Gauss in y* this is linear in rho_b
+    for the linear law (solved directly) and increasing and convex for the full law, where
+    Newton from the uniform-shear estimate (I = alpha/Lambda at mid-depth) converges
+    monotonically after its first step. Typically within 1e-11 of the root, so that one exact
+    Newton step ends the solve (near the critical height, rho_b -> 0, within ~1e-5).
+    """
+    x_b = 1.0 + el
+    c = el / kappa
+    (y1, w1), (y2, w2), (y3, w3) = _GAUSS
+    x1, x2, x3 = 1.0 + el * (1.0 - y1), 1.0 + el * (1.0 - y2), 1.0 + el * (1.0 - y3)
+    s1, s2, s3 = w1 * math.sqrt(x1), w2 * math.sqrt(x2), w3 * math.sqrt(x3)
+    a1, a2, a3 = x_b / x1, x_b / x2, x_b / x3  # rho_i = rho_b a_i + d_i at the nodes
+    d1, d2, d3 = c * y1 / x1, c * y2 / x2, c * y3 / x3
+    target = 18.0 * alpha / (Lambda * I0)  # the weights sum to 18
+    x_mid = 1.0 + 0.5 * el
+    I_guess = alpha / (Lambda * math.sqrt(x_mid))
+    if law == "linear":
+        rho_b = (target - (s1 * d1 + s2 * d2 + s3 * d3)) / (s1 * a1 + s2 * a2 + s3 * a3)
+        return rho_b if rho_b > 0.0 else I_guess / I0
+    rho_mid = I_guess / (I0 + I_guess)
+    rho_b = max((rho_mid * x_mid - 0.5 * el / kappa) / x_b, 1e-3 * rho_mid)
+    pole = (1.0 - d3) / a3  # rho_b at which the top node reaches rho = 1
+    if not 0.0 < rho_b < pole:
+        return rho_mid
+    for _ in range(8):
+        q1, q2, q3 = 1.0 - (rho_b * a1 + d1), 1.0 - (rho_b * a2 + d2), 1.0 - (rho_b * a3 + d3)
+        g = s1 * (1.0 - q1) / q1 + s2 * (1.0 - q2) / q2 + s3 * (1.0 - q3) / q3
+        dg = s1 * a1 / (q1 * q1) + s2 * a2 / (q2 * q2) + s3 * a3 / (q3 * q3)
+        new = rho_b - (g - target) / dg
+        if not math.isfinite(new):
+            return rho_b
+        if new <= 0.0:
+            new = 0.1 * rho_b
+        elif new >= pole:  # the top node would reach rho = 1
+            new = 0.5 * (rho_b + pole)
+        if abs(new - rho_b) <= 1e-12 * rho_b:
+            return new
+        rho_b = new
+    return rho_b
+
+
 def _full_gap_state(Lambda, alpha, epsilon, rheology):
     """Solve u*(1) = 1 with u*(0) = 0 for the reduced friction at both plates.
 
@@ -174,14 +223,14 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     ends keep full relative precision; for the linear law rho_b = exp(theta).
     The residual ln(alpha_needed(theta)/alpha) is increasing in theta; Newton's
     method with its exact slope is safeguarded by bisection inside a running
-    bracket, so it always converges (typically in 3-5 evaluations).
+    bracket, so it always converges; from the start of _gauss_start typically in one or two
+    evaluations.
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     el = epsilon * Lambda
     x_b = 1.0 + el
     span = kappa - el  # > 0 whenever the whole gap can flow (full law)
-    log_alpha = math.log(alpha)
-    log_L_I0 = math.log(Lambda) + math.log(I0)
+    log_L_I0_el = math.log(Lambda) + math.log(I0) - math.log1p(el) - math.log(alpha)
     xp = K.ScalarMath
 
     def state(theta):
@@ -199,32 +248,34 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         return rho_b, rho_t, rho_t_c, d_rho_b
 
     def residual(theta, slope=True):
-        """f(theta) and df/dtheta (only f when ``slope`` is false)."""
+        """f(theta), df/dtheta (None when ``slope`` is false) and whether df is exact."""
         rho_b, rho_t, rho_t_c, d_rho_b = state(theta)
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         width = el * (1.0 + kappa * rho_b) / kappa  # rho_t - rho_b
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
-        h_t = K.integrand(rho_t, rho_t_c, kappa, law, xp)
-        h_b = K.integrand(rho_b, rho_b_c, kappa, law, xp)
+        H_t, h_t = K.antiderivative_and_integrand(rho_t, rho_t_c, kappa, law)
+        H_b, h_b = K.antiderivative_and_integrand(rho_b, rho_b_c, kappa, law)
+        if H_t - H_b > K.WIDE * H_t and width > 0.0:  # the difference loses < 1/WIDE
+            mean_h = (H_t - H_b) / width
+        else:
+            mean_h = K.mean_integrand(rho_b, rho_b_c, rho_t, rho_t_c, kappa, law, xp)
         w_t2 = 1.0 + kappa * rho_t
-        f = log_L_I0 - math.log1p(el) + 2.5 * math.log(w_t2) + math.log(mean_h) - log_alpha
+        f = log_L_I0_el + 2.5 * math.log(w_t2) + math.log(mean_h)
         if not slope:
-            return f, None
+            return f, None, False
         # d mean_h/d theta = (h_t rho_t' - h_b rho_b' - mean_h (rho_t' - rho_b')) / width,
         # with rho_t' = x_b rho_b'; for narrow intervals this is a difference of nearly equal
         # numbers, so use mean_h' = h'(midpoint) (rho_t' + rho_b') / 2 there instead.
         numerator = x_b * h_t - h_b - mean_h * el
-        if numerator <= 1e-8 * (x_b * h_t + h_b):
+        exact = numerator > 1e-8 * (x_b * h_t + h_b)
+        if exact:
+            d_log_mean = (numerator / width) * (d_rho_b / mean_h)
+        else:
             mid, mid_c = 0.5 * (rho_b + rho_t), 0.5 * (rho_b_c + rho_t_c)
             d_log_mean = K.integrand_log_slope(mid, mid_c, kappa, law) * 0.5 * (1.0 + x_b) * d_rho_b
-        else:
-            d_log_mean = (numerator / width) * (d_rho_b / mean_h)
         df = 2.5 * kappa * x_b * d_rho_b / w_t2 + d_log_mean
-        return f, df
+        return f, df, exact
 
-    # starting point: uniform-shear estimate I = alpha / Lambda at mid-depth
-    I_guess = alpha / (Lambda * math.sqrt(1.0 + 0.5 * el))
-    rho_guess = I_guess / (I0 + I_guess) if law == "full" else I_guess / I0
+    rho_guess = _gauss_start(Lambda, alpha, el, kappa, I0, law)
     if law == "full":
         p0 = min(max(rho_guess * kappa * x_b / span, 1e-12), 1.0 - 1e-12)
         theta = math.log(p0 / (1.0 - p0))
@@ -239,7 +290,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     lo, hi = t_min, t_max
     checked_ends = False
     for _ in range(400):
-        f, df = residual(theta)
+        f, df, exact = residual(theta)
         if f == 0.0:
             break
         if f < 0.0:
@@ -247,7 +298,9 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         else:
             hi = theta
         step = f / df if df > 0.0 else math.inf
-        if abs(step) <= 1e-12 * max(1.0, abs(theta)):  # converged (even onto lo or hi)
+        # converged (even onto lo or hi): with the exact slope Newton is quadratic, so after a
+        # step below 1e-8 the error is ~1e-16; with the approximate slope wait for 1e-12
+        if abs(step) <= (1e-8 if exact else 1e-12) * max(1.0, abs(theta)):
             theta -= step
             break
         new = theta - step
@@ -266,6 +319,45 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         if hi - lo <= 4e-16 * max(1.0, abs(hi)):
             break
     return state(theta)[:3]
+
+
+def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, rheology):
+    """u*(y*) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
+
+    ``x`` is P*(y*), ``rho`` and ``rho_c`` the reduced friction and its complement (``rho_c``
+    None for the linear law). The difference H(rho) - H(rho_b) is used where it loses less
+    than a factor 1/WIDE of precision; H increases with y*, so the other entries are the first
+    ones, whose mean of h over [rho_b, rho] is integrated by :func:`_kernels.mean_integrand`.
+    """
+    kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
+    x_b = 1.0 + el
+    rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
+    H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath)
+    H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
+    scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
+    n = y.size
+    if not (math.isfinite(scale) and scale > 0.0):
+        first_wide = n
+    elif H[1] * (1.0 - K.WIDE) > H_b:  # then so are all the later entries
+        first_wide = 1
+    else:
+        wide = H > H_b / (1.0 - K.WIDE)
+        first_wide = int(wide.argmax()) if wide[-1] else n
+    u = H
+    if first_wide < n:
+        u -= H_b
+        u *= scale
+    if first_wide > 1:  # more than y* = 0 alone
+        narrow = slice(0, first_wide)
+        b_c = rho_c[narrow] if law == "full" else np.ones(first_wide)
+        mean_h = K.mean_integrand(rho_b, rho_b_c, rho[narrow], b_c, kappa, law, K.ArrayMath)
+        mean_h *= y[narrow]
+        mean_h *= I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda
+        mean_h /= x[narrow]  # then / alpha (which may be tiny) last, as Eq. 13 is written
+        mean_h /= alpha * x_b
+        u[narrow] = mean_h
+    u[0] = 0.0
+    return u
 
 
 def _localized_grid(n, y_c):
@@ -322,7 +414,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
     The velocity is the closed form Eq. (13), evaluated without cancellation
     (:mod:`muI_core._kernels`). The uniform stress :math:`k_1` comes from the
     boundary conditions (Sect. 4.2): :math:`u^*(0)=0, u^*(1)=1` when
-    :math:`\Lambda \le \Lambda_{critical}`, solved by Brent's method on a
+    :math:`\Lambda \le \Lambda_{critical}`, solved by safeguarded Newton on a
     monotone re-parametrisation of :math:`k_1 \in (\mu_s P^*(0), \mu_2)` (the
     paper uses Newton's method started at :math:`\mu_2 - 10^{-4}`, which needs
     a good start); otherwise :math:`\tau/P = \mu_s` and :math:`u^*=0` at
@@ -393,9 +485,12 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         np.multiply(oms, Lambda_critical, out=depth[layer])
         rho = s * rho_t
         rho /= x
-        rho_c = oms * ((1.0 + kappa) * rho_t)
-        rho_c += rho_t_c
-        rho_c /= x
+        if law == "full":
+            rho_c = oms * ((1.0 + kappa) * rho_t)
+            rho_c += rho_t_c
+            rho_c /= x
+        else:  # 1 - rho plays no part in the linear law
+            rho_c = None
         x_c = 1.0 + a_t
         if rho_t < _SMALL_RHO:
             np.divide(s, x, out=u[layer])
@@ -417,30 +512,33 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         oms = v.unit_grid_complement(n)  # 1 - y
         x = oms * el
         x += 1.0
-        x_b = 1.0 + el
         w_t2 = 1.0 + kappa * rho_t
-        rho = y * ((w_t2 / kappa) * el / x_b)
+        rho = y * ((w_t2 / kappa) * el / (1.0 + el))
         rho /= x
         rho += rho_b
-        rho_c = oms * ((1.0 + kappa) * el / kappa)
-        rho_c += rho_t_c
-        rho_c /= x
-        rho_b_c = float(rho_c[0])
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho, rho_c, kappa, law, K.ArrayMath)
-        u = y * (I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda)
-        u *= mean_h  # then / alpha (which may be tiny) last, as Eq. 13 is written
-        u /= x
-        u /= alpha * x_b
+        if law == "full":
+            rho_c = oms * ((1.0 + kappa) * el / kappa)
+            rho_c += rho_t_c
+            rho_c /= x
+            I_arr = rho / rho_c
+            I_arr *= I0
+        else:  # 1 - rho plays no part in the linear law
+            rho_c = None
+            I_arr = rho * I0
+        u = _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, r)
         pressure = x
-        I_arr = I0 * K.reduced_inertia(rho, rho_c, law)
         depth = oms * Lambda
         k1 = mu_s * w_t2
         regime = "full"
 
     gamma_dot = np.sqrt(pressure)
     gamma_dot *= I_arr
-    gamma_dot *= Lambda  # then / alpha: Lambda / alpha alone may overflow
-    gamma_dot /= alpha
+    rate = Lambda / alpha
+    if 1e-300 < rate < 1e300:
+        gamma_dot *= rate
+    else:  # Lambda / alpha alone would overflow or lose digits: as the equation is written
+        gamma_dot *= Lambda
+        gamma_dot /= alpha
     mu = k1 / pressure
     phi = I_arr * -r.zeta
     phi += r.phi_max

@@ -12,6 +12,7 @@ import inspect
 import math
 import re
 
+import numpy as np
 import pytest
 
 import muI_core as core
@@ -63,6 +64,43 @@ def _exact(s):
     return float(core.lambda_critical(s.numbers.alpha, s.numbers.epsilon, _rheology(s)))
 
 
+def _nonlocal_shear(s):
+    n = s.numbers
+    return core.nonlocal_plane_shear(n.Lambda, n.alpha, n.epsilon, _rheology(s), A=n.A,
+                                     form=s.form)
+
+
+def _creep_decades(s):
+    """Decades u* falls from the yield line y_c to the first node above the fixed plate."""
+    r = _nonlocal_shear(s)
+    return math.log10(float(np.interp(r.y_c, r.y, r.u)) / r.u[1])
+
+
+def _pouliquen_h_stop(s):
+    """Pouliquen (1999), Eq. 2: h_stop = L (tan θ2 − tan θ)/(tan θ − tan θ1), in grains d
+    (glass beads: L = 0.825 mm, θ1 = 20.9°, θ2 = 32.76°, d = 0.53 mm, Jop et al. 2005)."""
+    rule, t = core.POULIQUEN_GLASS_BEADS, math.tan(math.radians(s.numbers.theta))
+    t1, t2 = math.tan(math.radians(rule.theta_1)), math.tan(math.radians(rule.theta_2))
+    return rule.L * (t2 - t) / (t - t1) / rule.d
+
+
+def _ngf_h_stop(s):
+    """Kamrin & Henann (2015): the lowest mode sin(π z/2h) of A²d² g'' = (μs − tan θ) g with
+    g(0) = 0, g'(h) = 0 grows iff h > (π/2) A d/√(tan θ − μs) (written here, not the core's)."""
+    return 0.5 * math.pi * s.numbers.A / math.sqrt(math.tan(math.radians(s.numbers.theta))
+                                                   - _rheology(s).mu_s)
+
+
+def _incline(s, solver=core.inclined_plane, **kw):
+    return solver(s.numbers.theta, s.numbers.Lambda, _rheology(s), **kw)
+def _transient(s, kind):
+    """The start-up or stop of the step's configuration, with the solvers' own defaults
+    (n = 201, as the app's panel; the stop's extra inputs at the registry's defaults)."""
+    entry = core.CONFIGURATIONS[s.configuration]
+    numbers = {q.name: getattr(s.numbers, q.name) for q in entry.numbers}
+    return entry.run(kind=kind, rheology=_rheology(s), **numbers)
+
+
 #: Each quantity a lesson may quote, computed with muI_core at the step's state.
 COMPUTE = {
     "Lambda": lambda s: s.numbers.Lambda,
@@ -88,6 +126,23 @@ COMPUTE = {
     "beta_max": lambda s: math.sqrt(2 * _rheology(s).mu_2),
     # Flow threshold of the gradient: beta^2 = -K H / P0 = 2 mu_s.
     "K_min": lambda s: 2 * _rheology(s).mu_s * s.si.P0 / s.si.H,
+    # the nonlocal model (NGF) and the incline
+    "creep_length": lambda s: _nonlocal_shear(s).creep_length,
+    "creep_decades": _creep_decades,
+    "nonlocal_shear_stress": lambda s: _nonlocal_shear(s).shear_stress,
+    "froude": lambda s: _incline(s).froude,
+    "nonlocal_froude": lambda s: _incline(s, core.nonlocal_inclined_plane, A=s.numbers.A,
+                                          form=s.form).froude,
+    "h_stop": _ngf_h_stop,
+    "h_stop_pouliquen": _pouliquen_h_stop,
+    # Pouliquen's flow rule Fr = beta h/h_stop (beta = 0.136 for glass beads)
+    "pouliquen_froude": lambda s: core.POULIQUEN_GLASS_BEADS.beta * s.numbers.Lambda
+    / _pouliquen_h_stop(s),
+    "time_to_steady": lambda s: _transient(s, "start_up").time_to_steady,
+    # In the unit of one grain, rho U0 d / P0 = T / Lambda (T = rho U0 H / P0, H = Lambda d).
+    "Lambda_time_to_steady": lambda s: s.numbers.Lambda * _transient(s, "start_up")
+    .time_to_steady,
+    "t_stop": lambda s: _transient(s, "stop").t_stop,
 }
 
 #: A number in running text: not part of a symbol (U0, I0, 2μs, √(2...), β²/2).
@@ -96,8 +151,12 @@ NUMBER = re.compile(r"(?<![\w.^/²])(\d+(?:\.\d+)?)(?![\w(/²])")
 REFERENCE = re.compile(r"\b(?:Sect|Eqs?|Fig)\.\s*\d+(?:\.\d+)?(?:-\d+(?:\.\d+)?)?")
 
 
-def test_there_are_five_to_seven_lessons_each_with_steps():
-    assert 5 <= len(LESSONS) <= 7
+def test_the_lessons_the_issue_names_exist_each_with_steps():
+    # issue 12: a shear band appears, why a plug, when the fit fails, the channel that does
+    # not flow, creep the local model misses, how long until steady, h_stop on a slope
+    assert {"shear_band", "why_plug", "fit_fails", "channel_does_not_flow", "creep",
+            "start_up", "h_stop"} <= set(LESSONS)
+    assert len({lesson.order for lesson in LESSONS.values()}) == len(LESSONS)  # one order each
     assert {p.stem for p in LESSON_DIR.glob("*.toml")} == set(LESSONS)
     assert all(len(lesson.steps) >= 3 for lesson in LESSONS.values())
     assert set(COMPUTE) == QUANTITIES
@@ -190,6 +249,8 @@ HEADER = 'title = "T"\nsummary = "S"\n'
     (HEADER + GOOD_STEP.replace('notice = "n"', 'notice = "  "'), r"field `notice` is empty"),
     (HEADER + GOOD_STEP.replace('notice = "n"', "notice = 3"), r"`notice` must be a str"),
     (HEADER + "steps = []\n", r"bad\.toml: field `steps` is empty"),
+    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\naction = "explode"'),
+     r"field `action` = 'explode' is not one of start_up, stop"),
     (HEADER + GOOD_STEP.replace('title = "One"', 'title = "One'), r"bad\.toml: not valid TOML"),
 ])
 def test_an_invalid_lesson_file_is_an_error_naming_file_step_and_field(tmp_path, text,
