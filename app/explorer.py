@@ -371,8 +371,9 @@ def sync_with_url(explorer: Explorer) -> list[str]:
     explorer.history_slot.objects = [bind_url(explorer.state, loc.search, show,
                                               parts=[explorer.lessons,
                                                      explorer.presentation],
-                                              sliders=[s.slider for s in
-                                                       explorer.sliders.values()])]
+                                              sliders=[s.slider for s in (
+                                                  *explorer.sliders.values(),
+                                                  *explorer.nonlocal_panel.sliders.values())])]
     return explorer.url_messages
 
 

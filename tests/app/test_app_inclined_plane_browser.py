@@ -19,11 +19,13 @@ ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts"
 
 pytestmark = pytest.mark.browser
 
-#: Set the Bokeh model of a slider (found by CSS class) to a value, as a drag ends there.
+#: Set the Bokeh model of a slider (found by CSS class) to a value, as a drag ends there:
+#: its value, then (the handle let go) its value_throttled, which writes the URL.
 SET_SLIDER_JS = """({slider, value}) => {
   const sl = [...Bokeh.documents[0].all_models].find(
     m => m.css_classes && m.css_classes.includes(slider));
   sl.value = value;
+  sl.value_throttled = value;
 }"""
 
 
