@@ -298,6 +298,8 @@ class ProfileFigures:
         profile (scaled to mm and m/s in SI mode).
         """
         shown = y is not None
+        if not (shown or len(self.transient.data["y"]) or self.transient_line.visible):
+            return  # already hidden: a slider move sends nothing for it
         self.transient.data = {
             "y": np.asarray(y if shown else [], dtype=float) * self.y_scale,
             "u": np.asarray(u if shown else [], dtype=float) * self.u_scale}

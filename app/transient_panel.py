@@ -48,6 +48,7 @@ from app import markup
 from app.page_layout import figure_grid
 from app.plots import COLORS, TOOLS
 from app.solution import error_text
+from app.updates import set_changed
 from app.views import VIEWS
 
 __all__ = ["EXECUTOR", "TRANSIENT_POINTS", "SWEEP_POINTS", "SWEEP_GRID", "KINDS", "Job",
@@ -378,8 +379,8 @@ class TransientPanel(pn.viewable.Viewer):
                            else "")
 
     def _show_message(self, text: str) -> None:
-        self.message.param.update(object=markup.paragraphs([text]) if text else "",
-                                  visible=bool(text))
+        set_changed(self.message, object=markup.paragraphs([text]) if text else "",
+                    visible=bool(text))
 
     # -------------------------------------------------------------- animation
     def _on_frame(self, event=None) -> None:
@@ -518,7 +519,8 @@ class TransientPanel(pn.viewable.Viewer):
             self._future.cancel()  # only if not started; a started one is discarded
         self.computing = False
         self.result, self.kind, self._inputs_key = None, None, None
-        self.player.param.update(direction=0, visible=False)
+        # Only what changed (called on every slider move): app.updates.
+        set_changed(self.player, direction=0, visible=False)
         self.explorer.profiles.show_transient()
-        self.status.object = ""
+        set_changed(self.status, object="")
         self._show_message("")
