@@ -51,7 +51,7 @@ async def _cpu_per_move(server: serving.Server, target: Target, moves: int,
         for value in target.values[:3]:  # warm up (first solves, first messages)
             await session.move(slider, value)
             await asyncio.sleep(gap)
-        await asyncio.sleep(0.5)
+        await asyncio.sleep(2.0)  # the previous run's session is destroyed meanwhile
         idle0 = server.sample()
         await asyncio.sleep(2.0)
         idle1 = server.sample()
@@ -67,8 +67,13 @@ async def _cpu_per_move(server: serving.Server, target: Target, moves: int,
         await session.close()
 
 
+#: A closed session is destroyed within ~1.5 s (before the next run's idle reading), so that
+#: its teardown does not land in another run's figures.
+QUICK_CLEANUP = ("--check-unused-sessions", "500", "--unused-session-lifetime", "1000")
+
+
 def measure(moves: int = 200, gap: float = 0.03, rounds: int = 2,
-            extra: tuple[str, ...] = ()) -> dict:
+            extra: tuple[str, ...] = QUICK_CLEANUP) -> dict:
     """CPU ms per move of the explorer and of the bare page, one server, interleaved."""
     with serving.serve(extra=extra, scripts=["benchmarks/floor_app.py"]) as server:
         out = {}
