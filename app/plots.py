@@ -62,9 +62,10 @@ MARK_STYLES: dict[str, dict] = {
     # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views
     "creep": {"fill": dict(fill_color=Colorblind8[6], fill_alpha=0.15), "edges": True,
               "legend": ""},
-    "ill_posed": {"fill": dict(fill_alpha=0.0, hatch_pattern="/", hatch_color=COLORS["flag"],
-                               hatch_alpha=0.35, hatch_scale=10, hatch_weight=1.2),
-                  "edges": False, "legend": "ill-posed μ(I) (hatched)"},
+    # A flat translucent fill: a hatch pattern repainted on four canvases at every slider
+    # move cost ~15 ms of the browser's frame (benchmarks/browser_latency.py, README).
+    "ill_posed": {"fill": dict(fill_color=COLORS["flag"], fill_alpha=0.12),
+                  "edges": False, "legend": "ill-posed μ(I) (red band)"},
 }
 
 _PROFILE_COLUMNS = ("y", "u", "phi", "mu", "I", "u_linear", "phi_flagged")
@@ -297,6 +298,8 @@ class ProfileFigures:
         profile (scaled to mm and m/s in SI mode).
         """
         shown = y is not None
+        if not (shown or len(self.transient.data["y"]) or self.transient_line.visible):
+            return  # already hidden: a slider move sends nothing for it
         self.transient.data = {
             "y": np.asarray(y if shown else [], dtype=float) * self.y_scale,
             "u": np.asarray(u if shown else [], dtype=float) * self.u_scale}
