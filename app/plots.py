@@ -59,8 +59,9 @@ MARK_STYLES: dict[str, dict] = {
     "static": {"fill": dict(fill_color=STATIC_FILL, fill_alpha=0.3), "edges": True,
                "legend": ""},
     "plug": {"fill": dict(fill_color=PLUG_FILL, fill_alpha=0.25), "edges": True, "legend": ""},
-    # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views
-    "creep": {"fill": dict(fill_color=Colorblind8[6], fill_alpha=0.15), "edges": True,
+    # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views.
+    # Yellow: apart from the purple nonlocal lines and the vermillion ill-posed band.
+    "creep": {"fill": dict(fill_color=Colorblind8[2], fill_alpha=0.35), "edges": True,
               "legend": ""},
     # A flat translucent fill: a hatch pattern repainted on four canvases at every slider
     # move cost ~15 ms of the browser's frame (benchmarks/browser_latency.py, README).
