@@ -178,7 +178,7 @@ def _creep(sol: Solution) -> Highlight | None:
         return None
     y = r.y[r.regions()["creep"]]
     return Highlight(kind="y_band", bottom=float(y[0]), top=float(y[-1]),
-                     text=f"the creeping zone, {y[0]:.3f} ≤ y* ≤ {y[-1]:.3f} (yellow), "
+                     text=f"the creeping zone, {y[0]:.3f} ≤ y* ≤ {y[-1]:.3f} (purple, hatched), "
                           "and the log view below the profiles")
 
 

@@ -60,8 +60,11 @@ MARK_STYLES: dict[str, dict] = {
                "legend": ""},
     "plug": {"fill": dict(fill_color=PLUG_FILL, fill_alpha=0.25), "edges": True, "legend": ""},
     # nonlocal model: moving although mu <= mu_s (at rest in local mu(I)); app.nonlocal_views.
-    # Yellow: apart from the purple nonlocal lines and the vermillion ill-posed band.
-    "creep": {"fill": dict(fill_color=Colorblind8[2], fill_alpha=0.35), "edges": True,
+    # Hatched purple (the nonlocal lines' colour): a flat tint looked like the ill-posed
+    # band, and yellow is the lessons' highlight. Painted only in the nonlocal model.
+    "creep": {"fill": dict(fill_color=Colorblind8[6], fill_alpha=0.06, hatch_pattern="\\",
+                           hatch_color=Colorblind8[6], hatch_alpha=0.5, hatch_scale=12,
+                           hatch_weight=1.0), "edges": True,
               "legend": ""},
     # A flat translucent fill: a hatch pattern repainted on four canvases at every slider
     # move cost ~15 ms of the browser's frame (benchmarks/browser_latency.py, README).
