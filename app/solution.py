@@ -285,6 +285,8 @@ def _with_model(sol: Solution, entry, view, model, form, numbers, rheology, si_i
     si = None if si_inputs is None else entry.to_si(nr, **si_inputs)
     return dataclasses.replace(
         sol, model=model, nonlocal_result=nr, nonlocal_profile=profile, nonlocal_si=si,
-        regime=nr.regime, status=sol.status + words.text,
+        regime=nr.regime,
+        status=sol.status.replace(status.ill_posed_note(r),
+                                  status.ill_posed_note(r, reference=True)) + words.text,
         message=words.message or sol.message,
         severity=words.severity if words.message else sol.severity)

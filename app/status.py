@@ -116,10 +116,12 @@ def phi_note(y: np.ndarray, phi: np.ndarray, phi_max: float) -> str:
             "paper's constant-Φ assumption does not hold there.")
 
 
-def ill_posed_note(result: core._results.FlowResult) -> str:
+def ill_posed_note(result: core._results.FlowResult, *, reference: bool = False) -> str:
     """How much of the flowing layer is ill-posed (Barker et al. 2015), and what it means.
 
-    '' when nothing flows or the whole flowing layer is well-posed.
+    '' when nothing flows or the whole flowing layer is well-posed. ``reference=True``: the
+    local result is the dashed reference of the nonlocal model, whose plots draw no band
+    (the local linear analysis says nothing of the nonlocal equations).
     """
     share = result.ill_posed_fraction
     if share <= 0.0:
@@ -128,6 +130,10 @@ def ill_posed_note(result: core._results.FlowResult) -> str:
     where = ("no I is well-posed with this law" if window.empty else
              f"I < {window.I_min:.3g} or I > {window.I_max:.3g}")
     shown = "< 1%" if share < 0.005 else f"{share:.0%}"
+    if reference:
+        return (f"<br>⚠ Local μ(I) (dashed): {shown} of its flowing layer is ill-posed "
+                f"({where}); there the local profile cannot be trusted (no band is drawn "
+                "over the nonlocal profile: that analysis is of the local equations).")
     return (f"<br>⚠ {shown} of the flowing layer is ill-posed (red band; {where}): there μ(I) "
             "amplifies short waves without bound, so do not trust the profile there.")
 

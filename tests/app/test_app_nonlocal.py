@@ -181,6 +181,23 @@ def test_switching_the_model_draws_and_hides_the_overlay(explorer):
     assert profiles.u_line.glyph.line_dash == [] and profiles.u_line.glyph.line_alpha == 1.0
 
 
+def test_the_status_claims_no_ill_posed_band_that_the_nonlocal_plots_do_not_draw(explorer):
+    """Local mu(I) at the lessons' state is ill-posed over most of its flowing layer (the
+    I window of Barker et al. 2015 for glass beads, I in [0.0194, 0.852]): the local model
+    draws the red band and says so; the nonlocal model draws none and says the note is
+    about the local (dashed) profile."""
+    s = explorer.state
+    s.reset()
+    assert s.commit((s.numbers, "Lambda", 20.0)) == ""
+    assert explorer.profiles.regions["ill_posed"].data["y0"]  # drawn in local mu(I)
+    assert "red band" in explorer.status.object
+    assert s.commit((s, "model", "nonlocal")) == ""
+    assert list(explorer.profiles.regions["ill_posed"].data["y0"]) == []
+    assert "red band" not in explorer.status.object
+    assert "Local μ(I) (dashed)" in explorer.status.object
+    s.reset()
+
+
 def test_beta_view_shows_the_nonlocal_threshold(explorer):
     explorer.state.commit((explorer.state, "configuration", "poiseuille"),
                           (explorer.state, "model", "nonlocal"))
