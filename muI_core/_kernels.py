@@ -75,6 +75,7 @@ _GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
 _Z_SWITCH = LOG1PMX_MAX = 0.1
 _ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
 _ATANH_TAIL_2 = tuple(2.0 * c for c in _ATANH_TAIL)  # with the factor 2 folded in
+_C1, _C2, _C3, _C4, _C5, _C6, _C7 = _ATANH_TAIL_2  # unrolled in _log1pmx (a root solve's hot path)
 
 
 def _log1pmx(z):
@@ -83,9 +84,7 @@ def _log1pmx(z):
     arithmetic on arrays."""
     t = z / (z + 2.0)
     t2 = t * t
-    acc = t2 * _ATANH_TAIL_2[-1] + _ATANH_TAIL_2[-2]
-    for c in _ATANH_TAIL_2[-3::-1]:
-        acc = acc * t2 + c
+    acc = (((((t2 * _C7 + _C6) * t2 + _C5) * t2 + _C4) * t2 + _C3) * t2 + _C2) * t2 + _C1
     return (acc * t2 - z) * t
 
 
@@ -175,11 +174,15 @@ def integrand_log_slope(rho, rho_c, kappa, law):
     return 1.0 / rho - 2.5 * kappa / w2
 
 
-def antiderivative(rho, rho_c, kappa, law, xp):
-    """H(rho) = integral of h from 0 to rho, evaluated without cancellation."""
+def antiderivative(rho, rho_c, kappa, law, xp, increasing=False):
+    """H(rho) = integral of h from 0 to rho, evaluated without cancellation.
+
+    ``increasing``: ``rho`` is an ndarray that increases along its length (a profile, to
+    rounding), which lets the array form find where z crosses _Z_SWITCH by bisection.
+    """
     if xp is ScalarMath:
         return antiderivative_and_integrand(rho, rho_c, kappa, law)[0]
-    return _antiderivative_array(rho, rho_c, kappa, law)
+    return _antiderivative_array(rho, rho_c, kappa, law, increasing)
 
 
 def antiderivative_and_integrand(rho, rho_c, kappa, law):
@@ -217,7 +220,7 @@ def _full_law_constants(kappa: float):
 _FOUR_THIRDS, _TWO_THIRDS = _operand(4.0 / 3.0), _operand(2.0 / 3.0)
 
 
-def _antiderivative_array(rho, rho_c, kappa, law):
+def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
     """antiderivative() for ndarrays: the same two forms, in place, constants folded.
 
     With B = sqrt(1 + kappa) (``b`` of the module docstring) both forms are
@@ -225,6 +228,8 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     G = (2/kappa) (w-1)^2 / (B^3 w (B-w)) + log1pmx(z) / B^5 (z < _Z_SWITCH) or
     G = -2 (w-1) / (kappa B^4 w) + log1p(z) / B^5. Where ``rho`` increases along the array
     (a profile), z does too and each form works in place on a slice; otherwise on masks.
+    With ``increasing`` the slice is found by bisection (an entry out of order by rounding
+    lies within rounding of the switch, where both forms are accurate).
     """
     if np.ndim(rho) == 0:
         rho_c = 1.0 if rho_c is None else float(rho_c)
@@ -248,14 +253,18 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     bmw /= w + b  # b - w, from 1 - rho
     z = wm1 * z_factor
     z /= bmw
-    small = z < _Z_SWITCH_ARRAY
-    n_small = int(np.count_nonzero(small))
     H = w * f1  # F
     H += f0
     H /= w2
+    if increasing:
+        n_small = int(z.searchsorted(_Z_SWITCH))
+        small = None
+    else:
+        small = z < _Z_SWITCH_ARRAY
+        n_small = int(np.count_nonzero(small))
     if n_small == 0 or n_small == z.size:
         parts = ((slice(None), n_small > 0),)
-    elif small[:n_small].all():  # a prefix
+    elif small is None or small[:n_small].all():  # a prefix
         parts = ((slice(0, n_small), True), (slice(n_small, None), False))
     else:
         parts = ((small, True), (~small, False))

@@ -104,8 +104,11 @@ def _residual(theta, log_x, kappa, I0, law, xp):
     """g = ln(I0 kappa (1+kappa rho)^{3/2} H(rho)) - ln(alpha eps) and dg/dtheta."""
     rho, rho_c, jac = _unpack(theta, law, xp)
     w2 = 1.0 + kappa * rho
-    H = K.antiderivative(rho, rho_c, kappa, law, xp)
-    h = K.integrand(rho, rho_c, kappa, law, xp)
+    if xp is K.ScalarMath:
+        H, h = K.antiderivative_and_integrand(rho, rho_c, kappa, law)
+    else:
+        H = K.antiderivative(rho, rho_c, kappa, law, xp)
+        h = K.integrand(rho, rho_c, kappa, law, xp)
     g = math.log(I0 * kappa) + 1.5 * xp.log(w2) + xp.log(H) - log_x
     dg = jac * (1.5 * kappa / w2 + h / H)
     return g, dg, rho, rho_c
@@ -127,7 +130,7 @@ def _initial_theta(x, kappa, I0, law, xp):
 def top_reduced_friction_scalar(x: float, rheology: Rheology):
     """(rho_top, 1 - rho_top) of the critical layer for alpha*epsilon = x > 0."""
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
-    if x < _tiny_x(rheology):
+    if x < _TINY_Q * I0 * kappa:  # _tiny_x
         rho = math.sqrt(2.0 * x / (I0 * kappa))
         return rho, 1.0 - rho
     if law == "linear" and x > _huge_x(rheology):
@@ -150,6 +153,14 @@ def top_reduced_friction_scalar(x: float, rheology: Rheology):
             new = 0.5 * (lo + hi)
         converged = inside and abs(step) <= 1e-9 * max(1.0, abs(theta))
         theta = new
+        if converged and abs(step) <= 1e-8:
+            # rho(new) to first order in the step, as in _newton_array: the next term is below
+            # rounding, as |rho''| <= |rho'| for both maps (expit and exp)
+            d_rho = step * rho
+            if law == "full":
+                d_rho *= rho_c
+                return rho - d_rho, rho_c + d_rho
+            return rho - d_rho, rho_c
         if converged or hi - lo <= 4e-16 * max(1.0, abs(hi)):
             break
     rho, rho_c, _ = _unpack(theta, law, K.ScalarMath)
@@ -175,7 +186,7 @@ def critical_layer(alpha: float, epsilon: float, rheology: Rheology):
         if rheology.law == "full":
             return kappa / epsilon, 1.0, 0.0
         raise _product_overflow(alpha, epsilon)
-    if x < _tiny_x(rheology):
+    if x < _TINY_Q * rheology.I0 * kappa:  # _tiny_x
         Lambda_critical = math.sqrt(2.0 * kappa / rheology.I0) * (
             math.sqrt(alpha) / math.sqrt(epsilon))
         rho = epsilon * Lambda_critical / kappa

@@ -343,7 +343,7 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     x_b = 1.0 + el
     rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
-    H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath)
+    H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath, increasing=True)
     H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
     scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
@@ -507,7 +507,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
             np.divide(s, x, out=u[layer])
             u[layer] **= 2
         else:  # the top condition is I0 kappa x_c**1.5 H(rho_t) = alpha epsilon, so u* = H/H_top
-            H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath)
+            H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath, increasing=True)
             np.divide(H, H[-1], out=u[layer])
         if law == "full":
             np.divide(rho, rho_c, out=I_arr[layer])

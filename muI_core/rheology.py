@@ -18,6 +18,7 @@ References
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Literal
 
@@ -159,7 +160,7 @@ class Rheology:
         """Limiting friction angle [degrees]."""
         return friction_angle(self.mu_2)
 
-    @property
+    @functools.cached_property  # read by every solve: once per rheology, not once per access
     def kappa(self) -> float:
         r"""Relative friction range :math:`\kappa = (\mu_2-\mu_s)/\mu_s` [-]."""
         return (self.mu_2 - self.mu_s) / self.mu_s
