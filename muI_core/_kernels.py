@@ -108,13 +108,37 @@ def _log1pmx_coefficients(scale: float) -> tuple:
     return tuple(_operand(scale * c) for c in reversed(_ATANH_TAIL_2)), _operand(scale)
 
 
-def _log1pmx_array(z, scale=1.0):
+#: Largest z for which the first k terms of S suffice (k = 2..7, index k - 2): the k + 1-th
+#: term is then below 1e-18 of log1pmx(z) (a thousandth of its rounding error). That term is
+#: t^(2k+3)/(2k+3) in atanh(t) - t, i.e. t t2^k/(2k+3) relative to log1pmx ~ -t z.
+_SERIES_Z_MAX = tuple(2.0 * t / (1.0 - t) for t in
+                      ((1e-18 * (2 * k + 3)) ** (1.0 / (2 * k + 1)) for k in range(2, 8)))
+
+
+def _series_terms(z_max: float) -> int:
+    """Number of terms of S that _log1pmx_array needs for 0 <= z <= z_max (<= _Z_SWITCH)."""
+    for k, limit in enumerate(_SERIES_Z_MAX, start=2):
+        if z_max <= limit:
+            return k
+    return len(_ATANH_TAIL_2)
+
+
+_SWITCH_TERMS = _series_terms(_Z_SWITCH)
+
+
+def _log1pmx_array(z, scale=1.0, z_max=_Z_SWITCH):
     """scale * _log1pmx(z) for an ndarray, in place: t (2 t^2 S(t^2) - z), S the tail series.
 
     The same arithmetic as _log1pmx (z^2/(2+z) = t z) with the factor 2 and ``scale`` folded
-    into the coefficients.
+    into the coefficients; with every entry at most ``z_max`` the series stops where its next
+    term is below 1e-18 of the result (six terms at z = 0.1 instead of seven: each Horner
+    term is two numpy calls, the dominant cost at profile sizes).
     """
     coefficients, scale_0d = _log1pmx_coefficients(scale)
+    if z_max != _Z_SWITCH:
+        coefficients = coefficients[len(coefficients) - _series_terms(z_max):]
+    else:
+        coefficients = coefficients[len(coefficients) - _SWITCH_TERMS:]
     t = z / (z + _TWO)
     t2 = t * t
     acc = t2 * coefficients[0]
@@ -231,7 +255,7 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
     With ``increasing`` the slice is found by bisection (an entry out of order by rounding
     lies within rounding of the switch, where both forms are accurate).
     """
-    if np.ndim(rho) == 0:
+    if not isinstance(rho, np.ndarray) or rho.ndim == 0:  # (np.ndim costs a Python call)
         rho_c = 1.0 if rho_c is None else float(rho_c)
         return np.float64(antiderivative_and_integrand(float(rho), rho_c, kappa, law)[0])
     if law == "linear":
@@ -275,7 +299,7 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
             q = wm1_p * wm1_p
             q /= w_p
             H_p *= q
-            H_p += _log1pmx_array(z_p, c_log)
+            H_p += _log1pmx_array(z_p, c_log, z_p[-1] if increasing else _Z_SWITCH)
         else:
             r = wm1_p / w_p
             H_p *= r

@@ -18,6 +18,7 @@ Every configuration's result is a frozen dataclass deriving from
 from __future__ import annotations
 
 import functools
+import operator
 from typing import ClassVar
 
 import numpy as np
@@ -69,9 +70,18 @@ class FlowResult:
     #: ``repr=False`` uses it; the grid size ``n`` is appended).
     REPR_FIELDS: ClassVar[tuple[str, ...]] = ()
 
+    def __init_subclass__(cls, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        # the profile arrays in one call (a result is built for every slider move)
+        names = cls.PROFILE_FIELDS
+        if len(names) > 1:  # then attrgetter returns a tuple
+            cls._profile_arrays = staticmethod(operator.attrgetter(*names))
+        else:
+            cls._profile_arrays = staticmethod(lambda result: [getattr(result, n) for n in names])
+
     def __post_init__(self) -> None:
-        for name in self.PROFILE_FIELDS:
-            getattr(self, name).setflags(write=False)
+        for array in self._profile_arrays(self):
+            array.setflags(write=False)
 
     def __repr__(self) -> str:
         def show(value):

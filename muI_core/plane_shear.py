@@ -216,7 +216,9 @@ def _gauss_estimate(Lambda, alpha, el, kappa, I0, law):
             new = 0.1 * rho_b
         elif new >= pole:  # the top node would reach rho = 1
             new = 0.5 * (rho_b + pole)
-        if abs(new - rho_b) <= 1e-12 * rho_b:
+        # the error after a step is ~C step**2 with C ~ 0.1-2 here: after a step below 1e-5 it
+        # is below what the exact solve needs to stop after one evaluation (~1e-8)
+        if abs(new - rho_b) <= 1e-5 * rho_b:
             return new
         rho_b = new
     return rho_b
@@ -344,7 +346,7 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     x_b = 1.0 + el
     rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
     H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath, increasing=True)
-    H_b = K.antiderivative(rho_b, rho_b_c, kappa, law, K.ScalarMath)
+    H_b = H.item(0)  # rho[0] = rho_b (rho_c[0] = rho_b_c to rounding)
     scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
     if not (math.isfinite(scale) and scale > 0.0):
