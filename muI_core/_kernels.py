@@ -40,7 +40,8 @@ two first-order terms cancel for small :math:`\rho`; the equivalent form
         \mathrm{log1pmx}(z)\Bigr],\qquad z = \frac{2b(w-1)}{(b-w)(b+1)},
 
 has only positive rational terms and a small negative :math:`\log(1+z)-z`, so
-it is used for :math:`z<0.1` and the first one above. For the linear law
+it is used for :math:`z<0.165` (where a 7-term series gives log1pmx to rounding) and the
+first one above. For the linear law
 :math:`H = 2\rho^2(2w+1)/(3w^3(w+1)^2)` exactly, with no cancellation at all.
 
 :math:`1-\rho` is always carried separately (argument ``rho_c``) because near
@@ -69,17 +70,28 @@ GL_WEIGHTS = 0.5 * _WEIGHTS  # sum to 1: the rule gives the mean value
 _GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
 
 # log(1+z) - z = -z**2/(2+z) + 2*(atanh(t) - t) with t = z/(2+z); the bracket is
-# the odd series sum_k t**(2k+1)/(2k+1), k >= 1. It is only needed for
-# 0 <= z <= _Z_SWITCH = 0.1, where t <= 0.048 and 7 terms reach rounding
-# (t**14 < 1e-18 relative to the first term).
-_Z_SWITCH = LOG1PMX_MAX = 0.1
+# the odd series sum_k t**(2k+1)/(2k+1), k >= 1, of which 7 terms are kept: they reach 1e-18
+# of the result for z <= 0.165 (t <= 0.076; see _SERIES_Z_MAX). Poiseuille uses it for
+# 0 <= z <= LOG1PMX_MAX = 0.1, H for z < _Z_SWITCH = 0.165.
+LOG1PMX_MAX = 0.1
 _ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
 _ATANH_TAIL_2 = tuple(2.0 * c for c in _ATANH_TAIL)  # with the factor 2 folded in
 _C1, _C2, _C3, _C4, _C5, _C6, _C7 = _ATANH_TAIL_2  # unrolled in _log1pmx (a root solve's hot path)
 
+#: Largest z for which the first k terms of S suffice (k = 2..7, index k - 2): the k + 1-th
+#: term is then below 1e-18 of log1pmx(z) (a thousandth of its rounding error). That term is
+#: t^(2k+3)/(2k+3) in atanh(t) - t, i.e. t t2^k/(2k+3) relative to log1pmx ~ -t z.
+_SERIES_Z_MAX = tuple(2.0 * t / (1.0 - t) for t in
+                      ((1e-18 * (2 * k + 3)) ** (1.0 / (2 * k + 1)) for k in range(2, 8)))
+#: H switches from its log1pmx form to its log1p form where the 7-term series stops being exact
+#: to rounding, z = 0.165: below it the log1pmx form is the more accurate one (<= ~6 ulps, against
+#: up to ~45 ulps for the log1p form at z = 0.1, whose first-order terms cancel, ~33 at 0.165;
+#: measured against mpmath quadrature for kappa = 1e-3 ... 1e3, tests/test_kernels.py).
+_Z_SWITCH = _SERIES_Z_MAX[-1]
+
 
 def _log1pmx(z):
-    """log(1 + z) - z for 0 <= z <= 0.1, accurate to rounding: t (2 t^2 S(t^2) - z) with
+    """log(1 + z) - z for 0 <= z <= 0.165, accurate to rounding: t (2 t^2 S(t^2) - z) with
     t = z/(2+z), S the tail series (z^2/(2+z) = t z). Floats; _log1pmx_array is the same
     arithmetic on arrays."""
     t = z / (z + 2.0)
@@ -108,25 +120,18 @@ def _log1pmx_coefficients(scale: float) -> tuple:
     return tuple(_operand(scale * c) for c in reversed(_ATANH_TAIL_2)), _operand(scale)
 
 
-#: Largest z for which the first k terms of S suffice (k = 2..7, index k - 2): the k + 1-th
-#: term is then below 1e-18 of log1pmx(z) (a thousandth of its rounding error). That term is
-#: t^(2k+3)/(2k+3) in atanh(t) - t, i.e. t t2^k/(2k+3) relative to log1pmx ~ -t z.
-_SERIES_Z_MAX = tuple(2.0 * t / (1.0 - t) for t in
-                      ((1e-18 * (2 * k + 3)) ** (1.0 / (2 * k + 1)) for k in range(2, 8)))
-
-
 def _series_terms(z_max: float) -> int:
-    """Number of terms of S that _log1pmx_array needs for 0 <= z <= z_max (<= _Z_SWITCH)."""
+    """Number of terms of S that _log1pmx_array needs for 0 <= z <= z_max (<= 0.165)."""
     for k, limit in enumerate(_SERIES_Z_MAX, start=2):
         if z_max <= limit:
             return k
     return len(_ATANH_TAIL_2)
 
 
-_SWITCH_TERMS = _series_terms(_Z_SWITCH)
+_DEFAULT_TERMS = _series_terms(LOG1PMX_MAX)
 
 
-def _log1pmx_array(z, scale=1.0, z_max=_Z_SWITCH):
+def _log1pmx_array(z, scale=1.0, z_max=LOG1PMX_MAX):
     """scale * _log1pmx(z) for an ndarray, in place: t (2 t^2 S(t^2) - z), S the tail series.
 
     The same arithmetic as _log1pmx (z^2/(2+z) = t z) with the factor 2 and ``scale`` folded
@@ -135,10 +140,8 @@ def _log1pmx_array(z, scale=1.0, z_max=_Z_SWITCH):
     term is two numpy calls, the dominant cost at profile sizes).
     """
     coefficients, scale_0d = _log1pmx_coefficients(scale)
-    if z_max != _Z_SWITCH:
-        coefficients = coefficients[len(coefficients) - _series_terms(z_max):]
-    else:
-        coefficients = coefficients[len(coefficients) - _SWITCH_TERMS:]
+    terms = _DEFAULT_TERMS if z_max == LOG1PMX_MAX else _series_terms(z_max)
+    coefficients = coefficients[len(coefficients) - terms:]
     t = z / (z + _TWO)
     t2 = t * t
     acc = t2 * coefficients[0]
