@@ -110,7 +110,7 @@ def _operand(value: float) -> np.ndarray:
 
 
 _TWO = _operand(2.0)
-_ONE = _operand(1.0)
+_ONE = ONE = _operand(1.0)  # ONE: for the profiles of other modules
 _Z_SWITCH_ARRAY = _operand(_Z_SWITCH)
 
 
@@ -290,19 +290,22 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
         small = z < _Z_SWITCH_ARRAY
         n_small = int(np.count_nonzero(small))
     if n_small == 0 or n_small == z.size:
-        parts = ((slice(None), n_small > 0),)
+        parts = ((None, n_small > 0),)  # one form on the whole arrays
     elif small is None or small[:n_small].all():  # a prefix
         parts = ((slice(0, n_small), True), (slice(n_small, None), False))
     else:
         parts = ((small, True), (~small, False))
     for part, is_small in parts:
-        H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
+        if part is None:
+            H_p, wm1_p, w_p, bmw_p, z_p = H, wm1, w, bmw, z
+        else:
+            H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
         if is_small:
             H_p += np.divide(c_small, bmw_p)
             q = wm1_p * wm1_p
             q /= w_p
             H_p *= q
-            H_p += _log1pmx_array(z_p, c_log, z_p[-1] if increasing else _Z_SWITCH)
+            H_p += _log1pmx_array(z_p, c_log, z_p.item(-1) if increasing else _Z_SWITCH)
         else:
             r = wm1_p / w_p
             H_p *= r
@@ -312,7 +315,7 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
             lg = np.log1p(z_p)
             lg *= _log1pmx_coefficients(c_log)[1]
             H_p += lg
-        if not isinstance(part, slice):  # a mask gave copies
+        if part is not None and not isinstance(part, slice):  # a mask gave copies
             H[part] = H_p
     return H
 

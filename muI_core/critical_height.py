@@ -136,7 +136,7 @@ def top_reduced_friction_scalar(x: float, rheology: Rheology):
     if law == "linear" and x > _huge_x(rheology):
         return _linear_huge(x, kappa, I0, K.ScalarMath), 1.0
     log_x = math.log(x)
-    lo, hi = _THETA_MIN, _theta_max(law)
+    lo, hi = _THETA_MIN, (_THETA_MAX if law == "full" else _THETA_MAX_LINEAR)  # _theta_max
     theta = _table_start(log_x, rheology)
     if theta is None:
         theta = min(max(_initial_theta(x, kappa, I0, law, K.ScalarMath), lo), hi)

@@ -261,8 +261,8 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         return rho_b, rho_t, rho_t_c, d_rho_b
 
     def residual(theta, slope=True):
-        """f(theta), df/dtheta (None when ``slope`` is false) and whether df is exact."""
-        rho_b, rho_t, rho_t_c, d_rho_b = state(theta)
+        """f(theta), df/dtheta (None when ``slope`` is false), whether df is exact, the state."""
+        st = rho_b, rho_t, rho_t_c, d_rho_b = state(theta)
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         width = el * (1.0 + kappa * rho_b) / kappa  # rho_t - rho_b
         H_t, h_t = K.antiderivative_and_integrand(rho_t, rho_t_c, kappa, law)
@@ -274,7 +274,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         w_t2 = 1.0 + kappa * rho_t
         f = log_L_I0_el + 2.5 * math.log(w_t2) + math.log(mean_h)
         if not slope:
-            return f, None, False
+            return f, None, False, st
         # d mean_h/d theta = (h_t rho_t' - h_b rho_b' - mean_h (rho_t' - rho_b')) / width,
         # with rho_t' = x_b rho_b'; for narrow intervals this is a difference of nearly equal
         # numbers, so use mean_h' = h'(midpoint) (rho_t' + rho_b') / 2 there instead.
@@ -286,7 +286,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
             mid, mid_c = 0.5 * (rho_b + rho_t), 0.5 * (rho_b_c + rho_t_c)
             d_log_mean = K.integrand_log_slope(mid, mid_c, kappa, law) * 0.5 * (1.0 + x_b) * d_rho_b
         df = 2.5 * kappa * x_b * d_rho_b / w_t2 + d_log_mean
-        return f, df, exact
+        return f, df, exact, st
 
     rho_guess = _gauss_start(Lambda, alpha, el, kappa, I0, law)
     if law == "full":
@@ -303,7 +303,7 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     lo, hi = t_min, t_max
     checked_ends = False
     for _ in range(400):
-        f, df, exact = residual(theta)
+        f, df, exact, st = residual(theta)
         if f == 0.0:
             break
         if f < 0.0:
@@ -314,6 +314,9 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
         # converged (even onto lo or hi): with the exact slope Newton is quadratic, so after a
         # step below 1e-8 the error is ~1e-16; with the approximate slope wait for 1e-12
         if abs(step) <= (1e-8 if exact else 1e-12) * max(1.0, abs(theta)):
+            if abs(step) <= 1e-8:  # the state after the step to first order (the next term is
+                # below rounding: |rho''| <= |rho'| for expit and exp); see _step_state
+                return _step_state(step, *st, el, x_b, kappa, law)
             theta -= step
             break
         new = theta - step
@@ -334,6 +337,19 @@ def _full_gap_state(Lambda, alpha, epsilon, rheology):
     return state(theta)[:3]
 
 
+def _step_state(step, rho_b, rho_t, rho_t_c, d_rho_b, el, x_b, kappa, law):
+    """(rho_b, rho_t, rho_t_c) at theta - step from those at theta, to first order in the step.
+
+    d rho_b / d theta = rho_b (1 - p) and d (1 - rho_t) / d theta = -p (1 - rho_t) with
+    p = expit(theta) (full law); rho_b = exp(theta) for the linear law.
+    """
+    rho_b_new = rho_b - step * d_rho_b
+    if law == "full":
+        p = 1.0 - d_rho_b / rho_b if rho_b > 0.0 else 0.0
+        rho_t_c += step * p * rho_t_c
+    return rho_b_new, (el + x_b * kappa * rho_b_new) / kappa, rho_t_c
+
+
 def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, rheology):
     """u*(y*) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
 
@@ -344,14 +360,13 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     x_b = 1.0 + el
-    rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
     H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath, increasing=True)
     H_b = H.item(0)  # rho[0] = rho_b (rho_c[0] = rho_b_c to rounding)
     scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
     if not (math.isfinite(scale) and scale > 0.0):
         first_wide = n
-    elif H[1] * (1.0 - K.WIDE) > H_b:  # then so are all the later entries
+    elif H.item(1) * (1.0 - K.WIDE) > H_b:  # then so are all the later entries
         first_wide = 1
     else:
         wide = H > H_b / (1.0 - K.WIDE)
@@ -361,6 +376,7 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
         u -= H_b
         u *= scale
     if first_wide > 1:  # more than y* = 0 alone
+        rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         narrow = slice(0, first_wide)
         b_c = rho_c[narrow] if law == "full" else np.ones(first_wide)
         mean_h = K.mean_integrand(rho_b, rho_b_c, rho[narrow], b_c, kappa, law, K.ArrayMath)
@@ -524,7 +540,7 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         y = v.unit_grid(n)
         oms = v.unit_grid_complement(n)  # 1 - y
         x = oms * el
-        x += 1.0
+        x += K.ONE
         w_t2 = 1.0 + kappa * rho_t
         rho = y * ((w_t2 / kappa) * el / (1.0 + el))
         rho /= x
