@@ -10,6 +10,8 @@ slope :math:`\theta` and :math:`\Lambda = h/d`, velocity scale :math:`\sqrt{gh}`
 from __future__ import annotations
 
 import math
+import re
+import textwrap
 from typing import NamedTuple
 
 import numpy as np
@@ -33,6 +35,39 @@ __all__ = [
     "nonlocal_poiseuille_si",
     "transient_si",
 ]
+
+
+#: Parameter descriptions shared by the SI converters' docstrings (numpydoc, dedented), filled
+#: in by :func:`_shared_parameters` where a docstring has a line ``{name}``.
+_PARAMETER_DOCS = {
+    "shear_si_inputs": """\
+U0 : float
+    Top-plate velocity [m/s].
+H : float
+    Gap [m] (the grain size is ``H / result.Lambda``).
+P0 : float
+    Normal stress on the top plate [Pa].""",
+    "channel_si_inputs": """\
+K : float
+    Pressure gradient [Pa/m], < 0.
+H : float
+    Channel width [m].
+P0 : float
+    Pressure [Pa].
+rho_s : float
+    Grain density [kg/m^3].""",
+}
+
+
+def _shared_parameters(function):
+    """Replaces each line ``{name}`` of ``function``'s docstring by ``_PARAMETER_DOCS[name]``,
+    indented as that line (docstrings are None under ``python -OO``)."""
+    if function.__doc__:
+        function.__doc__ = re.sub(
+            r"^( *)\{(\w+)\}$",
+            lambda m: textwrap.indent(_PARAMETER_DOCS[m.group(2)], m.group(1)),
+            function.__doc__, flags=re.MULTILINE)
+    return function
 
 
 class ShearNumbers(NamedTuple):
@@ -171,18 +206,14 @@ def channel_velocity_scale(K, H, rho_s) -> float:
     return math.sqrt(-K * v.positive("H", H) / v.positive("rho_s", rho_s))
 
 
+@_shared_parameters
 def plane_shear_si(result, U0, H, P0) -> dict:
     """Profiles of a :class:`~muI_core.PlaneShearResult` in SI units.
 
     Parameters
     ----------
     result : PlaneShearResult
-    U0 : float
-        Top-plate velocity [m/s].
-    H : float
-        Gap [m].
-    P0 : float
-        Normal stress on the top plate [Pa].
+    {shear_si_inputs}
 
     Returns
     -------
@@ -212,20 +243,14 @@ def _shear_profiles(result, U0, H, P0) -> dict:
     }
 
 
+@_shared_parameters
 def poiseuille_si(result, K, H, P0, rho_s) -> dict:
     """Profiles of a :class:`~muI_core.PoiseuilleResult` in SI units.
 
     Parameters
     ----------
     result : PoiseuilleResult
-    K : float
-        Pressure gradient [Pa/m], < 0.
-    H : float
-        Channel width [m].
-    P0 : float
-        Pressure [Pa].
-    rho_s : float
-        Grain density [kg/m^3].
+    {channel_si_inputs}
 
     Returns
     -------
@@ -251,6 +276,7 @@ def _channel_profiles(result, K, H, P0, rho_s) -> dict:
     }
 
 
+@_shared_parameters
 def nonlocal_plane_shear_si(result, U0, H, P0) -> dict:
     """Profiles of a :class:`~muI_core.NonlocalPlaneShearResult` in SI units.
 
@@ -261,12 +287,7 @@ def nonlocal_plane_shear_si(result, U0, H, P0) -> dict:
     Parameters
     ----------
     result : NonlocalPlaneShearResult
-    U0 : float
-        Top-plate velocity [m/s].
-    H : float
-        Gap [m] (the grain size is ``H / result.Lambda``).
-    P0 : float
-        Normal stress on the top plate [Pa].
+    {shear_si_inputs}
 
     Returns
     -------
@@ -278,7 +299,7 @@ def nonlocal_plane_shear_si(result, U0, H, P0) -> dict:
 
     Examples
     --------
-    >>> from muI_core import nonlocal_plane_shear
+    >>> from muI_core import nonlocal_plane_shear, nonlocal_plane_shear_si
     >>> si = nonlocal_plane_shear_si(nonlocal_plane_shear(20.0, 0.01, 0.01), 0.1, 0.01, 1e3)
     >>> round(si["creep_length"] * 1e3, 3)        # mm: 2.89 grain diameters of 0.5 mm
     1.445
@@ -291,6 +312,7 @@ def nonlocal_plane_shear_si(result, U0, H, P0) -> dict:
     }
 
 
+@_shared_parameters
 def nonlocal_poiseuille_si(result, K, H, P0, rho_s) -> dict:
     r"""Profiles of a :class:`~muI_core.NonlocalPoiseuilleResult` in SI units.
 
@@ -301,14 +323,7 @@ def nonlocal_poiseuille_si(result, K, H, P0, rho_s) -> dict:
     Parameters
     ----------
     result : NonlocalPoiseuilleResult
-    K : float
-        Pressure gradient [Pa/m], < 0.
-    H : float
-        Channel width [m].
-    P0 : float
-        Pressure [Pa].
-    rho_s : float
-        Grain density [kg/m^3].
+    {channel_si_inputs}
 
     Returns
     -------
@@ -320,7 +335,7 @@ def nonlocal_poiseuille_si(result, K, H, P0, rho_s) -> dict:
 
     Examples
     --------
-    >>> from muI_core import nonlocal_poiseuille
+    >>> from muI_core import nonlocal_poiseuille, nonlocal_poiseuille_si
     >>> si = nonlocal_poiseuille_si(nonlocal_poiseuille(20.0, 1.0), -1e5, 0.01, 1e3, 2500.0)
     >>> round(si["K_threshold"])                  # Pa/m (local mu(I): -2 mu_s P0/H = -76373)
     -92463
@@ -443,7 +458,7 @@ def inclined_plane_si(result, h, g=9.81, rho_s=None) -> dict:
 
     Examples
     --------
-    >>> from muI_core import inclined_plane
+    >>> from muI_core import inclined_plane, inclined_plane_si
     >>> si = inclined_plane_si(inclined_plane(25.0, 20.0), h=0.01)
     >>> round(si["u_surface"], 4), round(si["flux"] * 1e3, 4)   # m/s, 10^-3 m^2/s
     (0.4095, 2.4572)

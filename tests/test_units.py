@@ -9,7 +9,9 @@ differ, the printed value is quoted in a comment and the definition wins.
 
 from __future__ import annotations
 
+import inspect
 import math
+import re
 
 import numpy as np
 import pytest
@@ -23,6 +25,7 @@ from muI_core import (
     poiseuille,
     poiseuille_si,
     shear_numbers,
+    units,
 )
 
 GB = GLASS_BEADS
@@ -121,3 +124,19 @@ def test_poiseuille_si_obeys_the_dimensional_law(law, beta):
     assert si["y_c"] == pytest.approx(res.y_c * H, rel=1e-15)
     assert si["plug_width"] == pytest.approx(2 * res.plug_half_width * H, rel=1e-15)
     assert si["plug_width"] == pytest.approx(H - 2 * si["y_c"], rel=1e-12)
+
+
+@pytest.mark.parametrize("name", units.__all__)
+def test_every_converter_documents_each_argument_once_with_a_unit(name):
+    """The shared parameter fragments (``_PARAMETER_DOCS``) are filled in: the Parameters section
+    names each argument of the signature once, each non-result one with a bracketed unit."""
+    function = getattr(units, name)
+    if not inspect.isfunction(function):
+        return
+    doc = inspect.getdoc(function)
+    section = doc.split("Parameters\n----------\n", 1)[1].split("\n\n", 1)[0]
+    assert not re.search(r"^\s*\{\w+\}\s*$", section, flags=re.MULTILINE)
+    entries = re.findall(r"^(\w+) : .*\n((?:    .*\n?)*)", section, flags=re.MULTILINE)
+    assert [arg for arg, _ in entries] == list(inspect.signature(function).parameters)
+    for arg, text in entries:
+        assert arg == "result" or re.search(r"\[[^\]]+\]", text), (name, arg)
