@@ -59,6 +59,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
@@ -172,6 +173,32 @@ def _flowing_branch(spec: NGFForm, disc, eps_A, a, c, s, guess=None):
 def _slope(rheology: Rheology) -> float:
     """b = (mu_2 - mu_s)/I0: slope of the linearised law mu = mu_s + b I [-]."""
     return (rheology.mu_2 - rheology.mu_s) / rheology.I0
+
+
+class _Grid(NamedTuple):
+    """What every solver here starts from: its checked inputs, nodes and model constants."""
+
+    A: float
+    spec: NGFForm
+    n: int
+    disc: bvp.Discretisation
+    y: np.ndarray
+    vol: np.ndarray
+    mu_s: float
+    b: float
+    eps_A: float  # (A / Lambda)^2, the coefficient of g''
+
+
+def _grid(Lambda, A, form, n, rheology: Rheology, condition: str, lower, upper=None) -> _Grid:
+    """Checks ``A``, ``form``, the condition ``lower`` (named ``condition``) and ``n``, in that
+    order, and builds the grid of ``n`` nodes (``upper`` defaults to ``lower``)."""
+    A = v.positive("A", A)
+    spec = _form(form)
+    lower = _condition(condition, lower)
+    n = _nodes(n)
+    disc = bvp.Discretisation(n, lower, lower if upper is None else upper)
+    return _Grid(A=A, spec=spec, n=n, disc=disc, y=disc.nodes(), vol=disc.volumes(),
+                 mu_s=rheology.mu_s, b=_slope(rheology), eps_A=(A / Lambda) ** 2)
 
 
 # --- results -------------------------------------------------------------------------------
@@ -492,20 +519,11 @@ def nonlocal_plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEAD
     Lambda = v.positive("Lambda", Lambda, upper=_MAX_LAMBDA)
     alpha = v.positive("alpha", alpha)
     epsilon = v.positive("epsilon", epsilon, allow_zero=True)
-    A = v.positive("A", A)
-    spec = _form(form)
-    wall = _condition("wall", wall)
-    n = _nodes(n)
+    A, spec, n, disc, y, vol, mu_s, b, eps_A = _grid(Lambda, A, form, n, rheology, "wall", wall)
     r = rheology
-    mu_s, b = r.mu_s, _slope(r)
-
-    disc = bvp.Discretisation(n, wall, wall)
-    y = disc.nodes()
-    vol = disc.volumes()
     pressure = 1.0 + epsilon * Lambda * (1.0 - y)
     weight = Lambda * np.sqrt(pressure)  # W: G_loc = W (mu - mu_s)/(b mu)
     inv_w, w_int = vol / weight, vol * weight
-    eps_A = (A / Lambda) ** 2
     iterations = 0
 
     def evaluate(k, guess):
@@ -723,20 +741,12 @@ def nonlocal_poiseuille(Lambda, beta, rheology: Rheology = GLASS_BEADS, A=A_GLAS
     """
     Lambda = v.positive("Lambda", Lambda, upper=_MAX_LAMBDA)
     beta = v.positive("beta", beta)
-    A = v.positive("A", A)
-    spec = _form(form)
-    wall = _condition("wall", wall)
-    n = _nodes(n)
+    A, spec, n, disc, y, vol, mu_s, b, eps_A = _grid(Lambda, A, form, n, rheology, "wall", wall)
     r = rheology
-    mu_s, b = r.mu_s, _slope(r)
-    disc = bvp.Discretisation(n, wall, wall)
-    y = disc.nodes()
-    vol = disc.volumes()
     tau = beta * beta * (0.5 - y)
     mu = np.abs(tau)
     weight = Lambda / beta
     (a, c, s), _ = spec.terms(mu, mu_s, b, vol, vol / weight, vol * weight)
-    eps_A = (A / Lambda) ** 2
     sol = _flowing_branch(spec, disc, eps_A, a, c, s)
     g = np.zeros(n) if sol is None else sol.g
     flowing = bool(np.any(g > 0.0))
@@ -885,17 +895,11 @@ def nonlocal_inclined_plane(theta, Lambda, rheology: Rheology = GLASS_BEADS, A=A
     """
     theta = v.in_open_interval("theta", theta, 0.0, 90.0)
     Lambda = v.positive("Lambda", Lambda, upper=_MAX_LAMBDA)
-    A = v.positive("A", A)
-    spec = _form(form)
-    base = _condition("base", base)
-    n = _nodes(n)
+    A, spec, n, disc, y, vol, mu_s, b, eps_A = _grid(Lambda, A, form, n, rheology, "base", base,
+                                                     "neumann")
     r = rheology
-    mu_s, b = r.mu_s, _slope(r)
     mu_value = math.tan(math.radians(theta))
     cos_t = math.cos(math.radians(theta))
-    disc = bvp.Discretisation(n, base, "neumann")
-    y = disc.nodes()
-    vol = disc.volumes()
     # exact control-volume integrals of W = sqrt(phi cos Lambda (1-y)) and of 1/W
     scale = math.sqrt(r.phi_max * cos_t * Lambda)
     edges = np.concatenate([[0.0], 0.5 * (y[1:] + y[:-1]), [1.0]])
@@ -904,7 +908,6 @@ def nonlocal_inclined_plane(theta, Lambda, rheology: Rheology = GLASS_BEADS, A=A
     w_int = scale * (2.0 / 3.0) * (root[:-1] ** 3 - root[1:] ** 3)
     mu = np.full(n, mu_value)
     (a, c, s), _ = spec.terms(mu, mu_s, b, vol, inv_w, w_int)
-    eps_A = (A / Lambda) ** 2
     sol = _flowing_branch(spec, disc, eps_A, a, c, s)
     G = np.zeros(n) if sol is None else sol.g
     flowing = bool(np.any(G > 0.0))
