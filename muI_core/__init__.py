@@ -12,146 +12,49 @@ h_stop) and start-up and stopping in time. numpy and scipy only.
 'localized'
 """
 
-from .configurations import CONFIGURATIONS, Configuration, Quantity
+# Each public module's ``__all__`` is the one list of what it exports; the package re-exports
+# them, grouped by concern, and of critical_height only the names imported below. The modules
+# are bound as ``_name`` since the package's ``plane_shear`` (etc.) is the function.
+from . import configurations as _configurations
+from . import errors as _errors
+from . import flow_rules as _flow_rules
+from . import inclined_plane as _inclined_plane
+from . import nonlocal_fluidity as _nonlocal_fluidity
+from . import plane_shear as _plane_shear
+from . import poiseuille as _poiseuille
+from . import rheology as _rheology
+from . import transient as _transient
+from . import units as _units
+from . import well_posedness as _well_posedness
+from .configurations import *  # noqa: F403
 from .critical_height import LAMBDA_CRITICAL_FIT_A, lambda_critical, lambda_critical_approx
-from .errors import MuIError, NoSteadyStateError, ParameterError
-from .flow_rules import (
-    POULIQUEN_GLASS_BEADS,
-    PouliquenFlowRule,
-    bagnold_froude,
-    pouliquen_froude,
-    pouliquen_h_stop,
-)
-from .inclined_plane import InclinedPlaneResult, inclined_plane, inclined_plane_theta_range
-from .nonlocal_fluidity import (
-    NGF_FORMS,
-    NonlocalInclineResult,
-    NonlocalPlaneShearResult,
-    NonlocalPoiseuilleResult,
-    h_stop,
-    nonlocal_flow_threshold,
-    nonlocal_inclined_plane,
-    nonlocal_plane_shear,
-    nonlocal_poiseuille,
-)
-from .plane_shear import PlaneShearResult, plane_shear
-from .poiseuille import PoiseuilleResult, poiseuille, poiseuille_beta_range, poiseuille_u_max
-from .rheology import (
-    GLASS_BEADS,
-    I_of_mu,
-    Rheology,
-    friction_angle,
-    friction_coefficient,
-    mu_of_I,
-    packing_fraction,
-)
-from .transient import (
-    StartUpResult,
-    StopResult,
-    start_up_inclined_plane,
-    start_up_plane_shear,
-    start_up_poiseuille,
-    stop_inclined_plane,
-    stop_plane_shear,
-    stop_poiseuille,
-)
-from .units import (
-    ChannelNumbers,
-    InclineNumbers,
-    ShearNumbers,
-    channel_numbers,
-    channel_velocity_scale,
-    incline_numbers,
-    incline_velocity_scale,
-    inclined_plane_si,
-    nonlocal_plane_shear_si,
-    nonlocal_poiseuille_si,
-    plane_shear_si,
-    poiseuille_si,
-    shear_numbers,
-    transient_si,
-)
-from .well_posedness import (
-    WellPosedRange,
-    ill_posed_mask,
-    ill_posedness_criterion,
-    well_posed_range,
-)
+from .errors import *  # noqa: F403
+from .flow_rules import *  # noqa: F403
+from .inclined_plane import *  # noqa: F403
+from .nonlocal_fluidity import *  # noqa: F403
+from .plane_shear import *  # noqa: F403
+from .poiseuille import *  # noqa: F403
+from .rheology import *  # noqa: F403
+from .transient import *  # noqa: F403
+from .units import *  # noqa: F403
+from .well_posedness import *  # noqa: F403
 
 __version__ = "0.1.0"
 
-# grouped by concern, each group sorted
 __all__ = [
-    # rheology and errors
-    "GLASS_BEADS",
-    "I_of_mu",
-    "MuIError",
-    "NoSteadyStateError",
-    "ParameterError",
-    "Rheology",
-    "friction_angle",
-    "friction_coefficient",
-    "mu_of_I",
-    "packing_fraction",
+    *_rheology.__all__,
+    *_errors.__all__,
     # local steady configurations and their registry
-    "CONFIGURATIONS",
-    "Configuration",
-    "InclinedPlaneResult",
+    *_configurations.__all__,
+    *_plane_shear.__all__,
+    *_poiseuille.__all__,
+    *_inclined_plane.__all__,
     "LAMBDA_CRITICAL_FIT_A",
-    "PlaneShearResult",
-    "PoiseuilleResult",
-    "Quantity",
-    "inclined_plane",
-    "inclined_plane_theta_range",
     "lambda_critical",
     "lambda_critical_approx",
-    "plane_shear",
-    "poiseuille",
-    "poiseuille_beta_range",
-    "poiseuille_u_max",
-    # SI conversions
-    "ChannelNumbers",
-    "InclineNumbers",
-    "ShearNumbers",
-    "channel_numbers",
-    "channel_velocity_scale",
-    "incline_numbers",
-    "incline_velocity_scale",
-    "inclined_plane_si",
-    "nonlocal_plane_shear_si",
-    "nonlocal_poiseuille_si",
-    "plane_shear_si",
-    "poiseuille_si",
-    "shear_numbers",
-    "transient_si",
-    # measured flow rules
-    "POULIQUEN_GLASS_BEADS",
-    "PouliquenFlowRule",
-    "bagnold_froude",
-    "pouliquen_froude",
-    "pouliquen_h_stop",
-    # well-posedness
-    "WellPosedRange",
-    "ill_posed_mask",
-    "ill_posedness_criterion",
-    "well_posed_range",
-    # nonlocal granular fluidity
-    "NGF_FORMS",
-    "NonlocalInclineResult",
-    "NonlocalPlaneShearResult",
-    "NonlocalPoiseuilleResult",
-    "h_stop",
-    "nonlocal_flow_threshold",
-    "nonlocal_inclined_plane",
-    "nonlocal_plane_shear",
-    "nonlocal_poiseuille",
-    # start-up and stopping
-    "StartUpResult",
-    "StopResult",
-    "start_up_inclined_plane",
-    "start_up_plane_shear",
-    "start_up_poiseuille",
-    "stop_inclined_plane",
-    "stop_plane_shear",
-    "stop_poiseuille",
+    *_units.__all__,
+    *_flow_rules.__all__,
+    *_well_posedness.__all__,
+    *_nonlocal_fluidity.__all__,
+    *_transient.__all__,
 ]

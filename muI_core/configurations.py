@@ -52,7 +52,8 @@ Adding a configuration
 2. one :class:`Configuration` entry below;
 3. tests: ``tests/test_<name>.py`` against an independent reference, and the
    registry tests (``tests/test_configurations.py``) pick the entry up by
-   themselves. Export the names in ``muI_core/__init__.py``.
+   themselves. The module's ``__all__`` lists its exports; ``muI_core/__init__.py``
+   re-exports it (three lines: the two imports and one ``__all__`` entry).
 
 Its nonlocal model and transients are optional and added the same way: a
 ``nonlocal_<name>`` in :mod:`muI_core.nonlocal_fluidity` (result deriving from
@@ -86,6 +87,7 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Literal
 
+from . import transient, units
 from ._results import FlowResult
 from .inclined_plane import inclined_plane
 from .nonlocal_fluidity import (
@@ -99,29 +101,6 @@ from .nonlocal_fluidity import (
 from .plane_shear import plane_shear
 from .poiseuille import poiseuille
 from .rheology import GLASS_BEADS, Rheology
-from .transient import (
-    StartUpResult,
-    StopResult,
-    start_up_inclined_plane,
-    start_up_plane_shear,
-    start_up_poiseuille,
-    stop_inclined_plane,
-    stop_plane_shear,
-    stop_poiseuille,
-)
-from .units import (
-    channel_numbers,
-    channel_velocity_scale,
-    incline_numbers,
-    incline_velocity_scale,
-    inclined_plane_si,
-    nonlocal_plane_shear_si,
-    nonlocal_poiseuille_si,
-    plane_shear_si,
-    poiseuille_si,
-    shear_numbers,
-    transient_si,
-)
 
 __all__ = ["Quantity", "Configuration", "CONFIGURATIONS"]
 
@@ -319,67 +298,68 @@ def _doc_of(converter):
 
 
 @functools.singledispatch
-@_doc_of(plane_shear_si)
+@_doc_of(units.plane_shear_si)
 def _plane_shear_si(result, *, U0, P0, H, d, rho_s, phi, g):
-    return plane_shear_si(result, U0, H, P0)
+    return units.plane_shear_si(result, U0, H, P0)
 
 
 @_plane_shear_si.register
-@_doc_of(nonlocal_plane_shear_si)
+@_doc_of(units.nonlocal_plane_shear_si)
 def _(result: NonlocalPlaneShearResult, *, U0, P0, H, d, rho_s, phi, g):
-    return nonlocal_plane_shear_si(result, U0, H, P0)
+    return units.nonlocal_plane_shear_si(result, U0, H, P0)
 
 
-@_plane_shear_si.register(StartUpResult)
-@_plane_shear_si.register(StopResult)
-@_doc_of(transient_si)
+@_plane_shear_si.register(transient.StartUpResult)
+@_plane_shear_si.register(transient.StopResult)
+@_doc_of(units.transient_si)
 def _(result, *, U0, P0, H, d, rho_s, phi, g):
     # time unit rho U0 H / P0 with the bulk density of the transients, phi_max rho_s
     time = result.rheology.phi_max * rho_s * U0 * H / P0
-    return transient_si(result, H, U0, time, pressure=P0)
+    return units.transient_si(result, H, U0, time, pressure=P0)
 
 
 @functools.singledispatch
-@_doc_of(poiseuille_si)
+@_doc_of(units.poiseuille_si)
 def _poiseuille_si(result, *, K, P0, H, d, rho_s):
-    return poiseuille_si(result, K, H, P0, rho_s)
+    return units.poiseuille_si(result, K, H, P0, rho_s)
 
 
 @_poiseuille_si.register
-@_doc_of(nonlocal_poiseuille_si)
+@_doc_of(units.nonlocal_poiseuille_si)
 def _(result: NonlocalPoiseuilleResult, *, K, P0, H, d, rho_s):
-    return nonlocal_poiseuille_si(result, K, H, P0, rho_s)
+    return units.nonlocal_poiseuille_si(result, K, H, P0, rho_s)
 
 
-@_poiseuille_si.register(StartUpResult)
-@_poiseuille_si.register(StopResult)
-@_doc_of(transient_si)
+@_poiseuille_si.register(transient.StartUpResult)
+@_poiseuille_si.register(transient.StopResult)
+@_doc_of(units.transient_si)
 def _(result, *, K, P0, H, d, rho_s):
-    velocity = channel_velocity_scale(K, H, rho_s)  # time unit rho V H / P0, rho = phi_max rho_s
+    velocity = units.channel_velocity_scale(K, H, rho_s)
+    # time unit rho V H / P0, rho = phi_max rho_s
     time = result.rheology.phi_max * rho_s * velocity * H / P0
-    return transient_si(result, H, velocity, time, pressure=P0)
+    return units.transient_si(result, H, velocity, time, pressure=P0)
 
 
 @functools.singledispatch
-@_doc_of(inclined_plane_si)
+@_doc_of(units.inclined_plane_si)
 def _inclined_plane_si(result, *, theta, h, d, g, rho_s):
-    return inclined_plane_si(result, h, g=g, rho_s=rho_s)  # local and nonlocal: same fields
+    return units.inclined_plane_si(result, h, g=g, rho_s=rho_s)  # local and nonlocal: same fields
 
 
-@_inclined_plane_si.register(StartUpResult)
-@_inclined_plane_si.register(StopResult)
-@_doc_of(transient_si)
+@_inclined_plane_si.register(transient.StartUpResult)
+@_inclined_plane_si.register(transient.StopResult)
+@_doc_of(units.transient_si)
 def _(result, *, theta, h, d, g, rho_s):
     # no pressure: its unit rho g h cos(theta) takes the slope after t = 0, not an SI input here
-    return transient_si(result, h, incline_velocity_scale(h, g), math.sqrt(h / g))
+    return units.transient_si(result, h, units.incline_velocity_scale(h, g), math.sqrt(h / g))
 
 
 def _inclined_plane_numbers(*, theta, h, d, g, rho_s):
-    return incline_numbers(theta, h, d)
+    return units.incline_numbers(theta, h, d)
 
 
 def _channel_numbers(*, K, P0, H, d, rho_s):
-    return channel_numbers(K, P0, H, d, rho_s)
+    return units.channel_numbers(K, P0, H, d, rho_s)
 
 
 #: The registry: key -> Configuration (add a configuration here, see the module docstring).
@@ -407,7 +387,7 @@ CONFIGURATIONS: Mapping[str, Configuration] = {
                      _OPEN_CLOSED, (0.4, 0.74), "linear", 0.6),
             _G,
         ),
-        to_numbers=shear_numbers,
+        to_numbers=units.shear_numbers,
         to_si=_plane_shear_si,
         marks=("static", "ill_posed"),
         regimes=("full", "localized"),
@@ -416,8 +396,8 @@ CONFIGURATIONS: Mapping[str, Configuration] = {
         nonlocal_solve=nonlocal_plane_shear,
         nonlocal_numbers=(_A,),
         nonlocal_marks=_NONLOCAL_MARKS,
-        start_up=start_up_plane_shear,
-        stop=stop_plane_shear,
+        start_up=transient.start_up_plane_shear,
+        stop=transient.stop_plane_shear,
     ),
     "poiseuille": Configuration(
         key="poiseuille",
@@ -446,8 +426,8 @@ CONFIGURATIONS: Mapping[str, Configuration] = {
         nonlocal_solve=nonlocal_poiseuille,
         nonlocal_numbers=(_A,),
         nonlocal_marks=_NONLOCAL_MARKS,
-        start_up=start_up_poiseuille,
-        stop=stop_poiseuille,
+        start_up=transient.start_up_poiseuille,
+        stop=transient.stop_poiseuille,
     ),
     "inclined_plane": Configuration(
         key="inclined_plane",
@@ -475,8 +455,8 @@ CONFIGURATIONS: Mapping[str, Configuration] = {
         nonlocal_solve=nonlocal_inclined_plane,
         nonlocal_numbers=(_A,),
         nonlocal_marks=_NONLOCAL_MARKS,
-        start_up=start_up_inclined_plane,
-        stop=stop_inclined_plane,
+        start_up=transient.start_up_inclined_plane,
+        stop=transient.stop_inclined_plane,
         stop_numbers=(
             Quantity("theta_stop", "θstop", "Slope after the drive is removed (θstop < θs: "
                      "the layer stops)", "deg", (0.0, 90.0), (False, False), (1.0, 20.0),
