@@ -197,3 +197,16 @@ def dialogs(page):
 
     page.page.on("dialog", on_dialog)
     return seen
+
+
+@pytest.fixture(scope="module")
+def page_explorer():
+    """One :class:`~app.explorer.Explorer` per test module, its whole page (both tabs) attached
+    to a Bokeh document as a served page's is; each module's ``explorer`` fixture resets it."""
+    from bokeh.document import Document
+
+    from app.explorer import Explorer
+
+    e = Explorer()
+    e.page().get_root(Document())
+    return e

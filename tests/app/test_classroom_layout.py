@@ -11,27 +11,18 @@ import math
 
 import numpy as np
 import pytest
-from bokeh.document import Document
 
 import muI_core as core
-from app.explorer import Explorer
 from app.presentation import MIN_PLOT_TEXT_PX, font_px
 from app.solution import PROFILE_POINTS
 
 
-@pytest.fixture(scope="module")
-def page_object():
-    e = Explorer()
-    e.__panel__().get_root(Document())
-    return e
-
-
 @pytest.fixture
-def explorer(page_object):
-    page_object.state.configuration = "plane_shear"
-    page_object.state.reset()
-    page_object.presentation.present = False
-    return page_object
+def explorer(page_explorer):
+    page_explorer.state.configuration = "plane_shear"
+    page_explorer.state.reset()
+    page_explorer.presentation.present = False
+    return page_explorer
 
 
 def _font_sizes(explorer) -> dict:

@@ -5,19 +5,10 @@ from __future__ import annotations
 import dataclasses
 
 import pytest
-from bokeh.document import Document
 
 import muI_core as core
 from app import markup
-from app.explorer import Explorer
 from app.lessons import load_lessons
-
-
-@pytest.fixture(scope="module")
-def page_explorer():
-    e = Explorer()
-    e.page().get_root(Document())
-    return e
 
 
 @pytest.fixture

@@ -225,33 +225,37 @@ answer = "a"
 HEADER = 'title = "T"\nsummary = "S"\n'
 
 
+def _edited(old: str, new: str) -> str:
+    """The minimal valid lesson file with ``old`` replaced by ``new`` in its step."""
+    assert old in GOOD_STEP
+    return HEADER + GOOD_STEP.replace(old, new)
+
+
+def _with_field(line: str) -> str:
+    """The minimal valid lesson file with one more line in its step."""
+    return _edited('answer = "a"', 'answer = "a"\n' + line)
+
+
 @pytest.mark.parametrize(("text", "expected"), [
-    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\ncolour = "red"'),
-     r"step 1 \('One'\): unknown field `colour`"),
-    (HEADER + GOOD_STEP.replace('question = "q"\n', ""), r"step 1 \('One'\): missing field "
-                                                         "`question`"),
+    (_with_field('colour = "red"'), r"step 1 \('One'\): unknown field `colour`"),
+    (_edited('question = "q"\n', ""), r"step 1 \('One'\): missing field `question`"),
     ('summary = "S"\n' + GOOD_STEP, r"bad\.toml: missing field `title`"),
-    (HEADER + GOOD_STEP.replace("Lambda = 20", "Lambda = -3"),
+    (_edited("Lambda = 20", "Lambda = -3"),
      r"step 1 \('One'\): field `state`: URL parameter \"Lambda=-3\" was ignored"),
-    (HEADER + GOOD_STEP.replace("Lambda = 20", "Lambda = 20, colour = 3"),
+    (_edited("Lambda = 20", "Lambda = 20, colour = 3"),
      r'field `state`: URL parameter "colour" is unknown'),
-    (HEADER + GOOD_STEP.replace('"static_bed"', '"bedrock"'),
-     r"field `highlight` = 'bedrock' is not a region"),
-    (HEADER + GOOD_STEP.replace('"static_bed"', "[0.5, 0.2]"), r"must be \[bottom, top\]"),
-    (HEADER + GOOD_STEP.replace("Lambda = 20", "Lambda = 5"),
+    (_edited('"static_bed"', '"bedrock"'), r"field `highlight` = 'bedrock' is not a region"),
+    (_edited('"static_bed"', "[0.5, 0.2]"), r"must be \[bottom, top\]"),
+    (_edited("Lambda = 20", "Lambda = 5"),
      r"field `highlight` = 'static_bed' does not exist in this state \(regime 'full'\)"),
-    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\nregime = "full"'),
-     r"field `regime` = 'full', but this state gives 'localized'"),
-    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\nvalues = { y_c = 0.5 }'),
-     r"field `values.y_c` must be the number as printed"),
-    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\nvalues = { speed = "1" }'),
-     r"field `values.speed` is not a known quantity"),
-    (HEADER + GOOD_STEP.replace('notice = "n"', 'notice = "  "'), r"field `notice` is empty"),
-    (HEADER + GOOD_STEP.replace('notice = "n"', "notice = 3"), r"`notice` must be a str"),
+    (_with_field('regime = "full"'), r"field `regime` = 'full', but this state gives 'localized'"),
+    (_with_field("values = { y_c = 0.5 }"), r"field `values.y_c` must be the number as printed"),
+    (_with_field('values = { speed = "1" }'), r"field `values.speed` is not a known quantity"),
+    (_edited('notice = "n"', 'notice = "  "'), r"field `notice` is empty"),
+    (_edited('notice = "n"', "notice = 3"), r"`notice` must be a str"),
     (HEADER + "steps = []\n", r"bad\.toml: field `steps` is empty"),
-    (HEADER + GOOD_STEP.replace('answer = "a"', 'answer = "a"\naction = "explode"'),
-     r"field `action` = 'explode' is not one of start_up, stop"),
-    (HEADER + GOOD_STEP.replace('title = "One"', 'title = "One'), r"bad\.toml: not valid TOML"),
+    (_with_field('action = "explode"'), r"field `action` = 'explode' is not one of start_up, stop"),
+    (_edited('title = "One"', 'title = "One'), r"bad\.toml: not valid TOML"),
 ])
 def test_an_invalid_lesson_file_is_an_error_naming_file_step_and_field(tmp_path, text,
                                                                         expected):
@@ -264,7 +268,7 @@ def test_an_invalid_lesson_file_is_an_error_naming_file_step_and_field(tmp_path,
 
 def test_a_valid_minimal_file_loads(tmp_path):
     path = tmp_path / "mine.toml"
-    path.write_text(HEADER + GOOD_STEP.replace('"static_bed"', "[0.1, 0.3]"), encoding="utf-8")
+    path.write_text(_edited('"static_bed"', "[0.1, 0.3]"), encoding="utf-8")
     lesson = load_lesson(path)
     assert lesson.name == "mine" and lesson.steps[0].state == {"configuration": "plane_shear",
                                                                "Lambda": "20"}
