@@ -143,6 +143,37 @@ def test_a_static_nonlocal_layer_is_said_and_warned():
     assert "at rest" in sol.message
 
 
+def test_si_mode_gives_the_creep_length_in_mm():
+    # the state's SI inputs (plane shear defaults) and the definitions of Sect. 4.1:
+    # Lambda = H/d, alpha = U0/sqrt(P0/rho_s), epsilon = phi rho_s g d/P0; l [m] = l/d times d
+    U0, P0, H, d, rho_s, phi, g = 0.1, 1000.0, 0.01, 0.5e-3, 2500.0, 0.6, 9.81
+    state = _state({"units": "si", "U0": str(U0), "P0": str(P0), "H": str(H), "d": str(d),
+                    "rho_s": str(rho_s), "phi": str(phi), "g": str(g), **NONLOCAL})
+    r = core.nonlocal_plane_shear(H / d, U0 / math.sqrt(P0 / rho_s), phi * rho_s * g * d / P0,
+                                  n=401)
+    sol = state.solve()
+    assert r.creep_length > 0
+    assert f"creep length ℓ = {r.creep_length * d * 1e3:.3g} mm" in sol.status
+    assert f"creep length ℓ = {r.creep_length:.3g} d" in sol.status  # still in grains too
+    assert "SI (NGF)" not in _state(NONLOCAL).solve().status  # dimensionless mode: none
+
+
+def test_si_mode_gives_h_stop_in_mm_and_the_channel_threshold_in_pa_per_m():
+    # Kamrin & Henann (2015): h_stop/d = (pi/2) A / sqrt(tan(theta) - mu_s); h_stop [m] = that d
+    d = 0.4e-3
+    h_stop = 0.5 * math.pi * 0.48 / math.sqrt(math.tan(math.radians(25)) - core.GLASS_BEADS.mu_s)
+    sol = _state({"configuration": "inclined_plane", "units": "si", "theta": "25", "d": str(d),
+                  "h": "0.001", **NONLOCAL}).solve()
+    assert sol.regime == "static"  # h = 1 mm < h_stop = 2.59 d = 1.04 mm
+    assert f"h_stop = {h_stop * d * 1e3:.3g} mm for d = 0.4 mm (layer h = 1 mm)" in sol.status
+    # channel: beta = sqrt(-K H/P0) flows iff beta > beta_c, i.e. |K| > beta_c^2 P0/H
+    K, P0, H = -1e5, 1000.0, 0.01
+    sol = _state({"configuration": "poiseuille", "units": "si", "K": str(K), "P0": str(P0),
+                  "H": str(H), "d": "0.0005", **NONLOCAL}).solve()
+    beta_c = core.nonlocal_flow_threshold(H / 0.0005)
+    assert f"flows for |K| > {beta_c**2 * P0 / H:.4g} Pa/m (here 1e+05 Pa/m)" in sol.status
+
+
 def test_csv_has_the_nonlocal_columns():
     sol = _state({"units": "si", **NONLOCAL}).solve()
     text = sol.to_csv()
