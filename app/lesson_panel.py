@@ -241,6 +241,12 @@ class LessonPanel(pn.viewable.Viewer):
         self._render_text()
 
     def __panel__(self):
+        # Called when the explorer lays out its page, after building its presentation mode:
+        # a presenter clicks these from across the room.
+        presentation = getattr(self.explorer, "presentation", None)
+        if presentation is not None:
+            presentation.add_controls(
+                (self.picker, self.prev_button, self.next_button, self.answer_button))
         return self.card
 
     # ------------------------------------------------------------- navigation

@@ -5,8 +5,11 @@ every text of every Bokeh figure of the page is set to at least :data:`MIN_PLOT_
 (titles, axis labels, tick labels, legends, labels, colour bars: every ``*text_font_size``
 property of every model of the figures), line widths grow by :data:`LINE_WIDTH_FACTOR` and
 figure heights by :data:`HEIGHT_FACTOR`, and
-the status and lesson texts are set in :data:`PRESENT_TEXT_PX`. Leaving the mode restores
-each value that was changed.
+the status and lesson texts are set in :data:`PRESENT_TEXT_PX`, and the controls a presenter
+clicks (its own buttons and those given to :meth:`Presentation.add_controls`, e.g. the lesson's
+Prev / Next) get :data:`PRESENT_CONTROL_PX` text, :data:`PRESENT_CONTROL_HEIGHT` and
+:data:`CONTROL_WIDTH_FACTOR` times their width. Leaving the mode restores each value that was
+changed.
 
 :class:`Presentation` is an :class:`app.url.UrlPart`: ``present`` is kept in the URL like
 the lesson's ``lesson`` and ``step``, so a projected link opens in presentation mode.
@@ -23,7 +26,8 @@ from bokeh.models import Plot
 
 from app import markup
 
-__all__ = ["Presentation", "MIN_PLOT_TEXT_PX", "PRESENT_TEXT_PX", "font_px"]
+__all__ = ["Presentation", "MIN_PLOT_TEXT_PX", "PRESENT_TEXT_PX", "PRESENT_CONTROL_PX",
+           "PRESENT_CONTROL_HEIGHT", "font_px"]
 
 #: Smallest text of a plot in presentation mode [px] (readable from the back of a room
 #: at 1920x1080: 18 px is about a 1/60 of the height).
@@ -36,6 +40,12 @@ LINE_WIDTH_FACTOR = 1.6
 #: Figures grow taller by this factor: the larger titles, ticks and legends take room that
 #: would otherwise come out of the plotting area.
 HEIGHT_FACTOR = 1.25
+
+#: Text [px] and height [px] of the buttons and selects a presenter clicks from across a
+#: room (a browser's default button is 13 px text, 31 px tall), and their growth in width.
+PRESENT_CONTROL_PX = 20
+PRESENT_CONTROL_HEIGHT = 48
+CONTROL_WIDTH_FACTOR = 1.4
 
 _PX_PER = {"px": 1.0, "pt": 4.0 / 3.0, "em": 16.0, "rem": 16.0}
 
@@ -87,7 +97,16 @@ class Presentation(pn.viewable.Viewer):
         self.controls_toggle = pn.widgets.Toggle(label="Controls", width=110, visible=False,
                                                  css_classes=["controls-toggle"], margin=(5, 5))
         self.controls_toggle.link(self, value="show_controls")
+        self.controls: list = [self.button, self.controls_toggle]
         self.param.watch(self._apply, ["present", "show_controls"])
+
+    def add_controls(self, widgets: Iterable) -> None:
+        """Also enlarge ``widgets`` (Panel buttons, selects) in presentation mode."""
+        for widget in widgets:
+            if all(widget is not known for known in self.controls):
+                self.controls.append(widget)
+                if self.present:
+                    self._restyle_control(widget, True)
 
     def __panel__(self):
         return pn.Row(self.button, self.controls_toggle, margin=0)
@@ -123,6 +142,24 @@ class Presentation(pn.viewable.Viewer):
             elif key in self._saved:
                 styles["font-size"] = self._saved.pop(key)[1]
             pane.styles = {k: v for k, v in styles.items() if v is not None}
+        for widget in self.controls:
+            self._restyle_control(widget, on)
+
+    def _restyle_control(self, widget, on: bool) -> None:
+        """Text size (a stylesheet in the widget's shadow root), height and width."""
+        key = (id(widget), "control")
+        if on and key not in self._saved:
+            self._saved[key] = (widget, (widget.stylesheets, widget.height, widget.width))
+            css = (f".bk-btn, .bk-input {{ font-size: {PRESENT_CONTROL_PX}px; "
+                   f"min-height: {PRESENT_CONTROL_HEIGHT}px; }}")
+            widget.param.update(
+                stylesheets=[*widget.stylesheets, css],
+                height=max(widget.height or 0, PRESENT_CONTROL_HEIGHT),
+                width=None if widget.width is None else round(widget.width
+                                                              * CONTROL_WIDTH_FACTOR))
+        elif not on and key in self._saved:
+            stylesheets, height, width = self._saved.pop(key)[1]
+            widget.param.update(stylesheets=stylesheets, height=height, width=width)
 
     @staticmethod
     def _bigger_font(value: str) -> str:

@@ -8,6 +8,7 @@ SI inputs, and with the velocity scale written from its definition (U0 for plane
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -43,6 +44,10 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     before = _font_sizes(explorer)
     widths = {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()}
     heights = [f.height for f in explorer._figures()]
+    lesson = explorer.lessons
+    buttons = [lesson.picker, lesson.prev_button, lesson.next_button, lesson.answer_button,
+               explorer.presentation.button]
+    sizes = [(b.stylesheets, b.height, b.width) for b in buttons]
     assert min(font_px(v) for v in before.values()) < MIN_PLOT_TEXT_PX  # else nothing to test
     explorer.presentation.present = True
     during = _font_sizes(explorer)
@@ -54,6 +59,13 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert all(font_px(p.styles["font-size"]) >= 20 for p in explorer.presentation.texts)
     assert all(r.glyph.line_width > widths[r.id] for r in explorer.profiles.lines.values())
     assert all(f.height > h for f, h in zip(explorer._figures(), heights, strict=True))
+    # The buttons a presenter clicks (lesson Prev / Next, Show answer, the picker, Exit): text
+    # of at least 18 px in their shadow root, taller (Panel's default: 31 px) and wider.
+    for b, (_, height, width) in zip(buttons, sizes, strict=True):
+        texts = [font_px(m[1]) for css in b.stylesheets
+                 for m in [re.search(r"font-size:\s*([\d.]+px)", str(css))] if m]
+        assert texts and min(texts) >= MIN_PLOT_TEXT_PX, b
+        assert b.height >= 40 > (height or 0) and b.width > width, b
     # The controls stay reachable.
     explorer.presentation.controls_toggle.value = True
     assert explorer.sidebar.visible is True
@@ -61,6 +73,7 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert _font_sizes(explorer) == before
     assert {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()} == widths
     assert [f.height for f in explorer._figures()] == heights
+    assert [(b.stylesheets, b.height, b.width) for b in buttons] == sizes
     assert explorer.sidebar.visible is True and explorer.presentation.show_controls is False
     assert explorer.status.styles["font-size"] == "14px"
 

@@ -69,6 +69,10 @@ COMPUTED_FONT_JS = """(css) => {
 }"""
 
 
+#: The computed font size [px] of an element (a button inside a widget's shadow root).
+BUTTON_FONT_JS = "(el) => parseFloat(getComputedStyle(el).fontSize)"
+
+
 def _axis_labels(p) -> list[str]:
     return p.evaluate("""() => [...Bokeh.documents[0].all_models]
         .filter(m => m.type === "LinearAxis" && m.axis_label)
@@ -87,6 +91,11 @@ def test_present_mode_has_big_plot_text_no_sidebar_and_exits(server, page):
     assert not small, small
     assert p.evaluate(COMPUTED_FONT_JS, "regime-status") >= 20
     assert p.evaluate(COMPUTED_FONT_JS, "lesson-text") >= 20
+    # The lesson buttons a presenter clicks: >= 18 px text, taller than a default button.
+    buttons = [p.locator(f"{css} button") for css in (".lesson-prev", ".lesson-next",
+                                                        ".lesson-show-answer")]
+    assert all(b.evaluate(BUTTON_FONT_JS) >= 18 for b in buttons)
+    assert all(b.bounding_box()["height"] >= 40 for b in buttons)
     # The four profiles side by side across the screen, inside it.
     boxes = p.evaluate(CANVASES_JS)
     assert all(0 <= left and right <= 1920 for left, right in boxes)
@@ -98,6 +107,9 @@ def test_present_mode_has_big_plot_text_no_sidebar_and_exits(server, page):
     p.wait_for_function("() => !window.location.search.includes('present')", timeout=10_000)
     assert p.locator(".present-button button").inner_text() == "Present"
     assert min(s[2] for s in p.evaluate(FONT_SIZES_JS)) < 18  # normal sizes again
+    p.wait_for_function(f"(el) => ({BUTTON_FONT_JS})(el) < 18",
+                        arg=buttons[1].element_handle(), timeout=10_000)
+    assert all(b.bounding_box()["height"] < 40 for b in buttons)
     p.set_viewport_size({"width": 1600, "height": 1300})
 
 
