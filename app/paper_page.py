@@ -11,6 +11,7 @@ in a background thread started at the first opening of the tab, into standalone
 HTML pages (:func:`figure_pages`); each session then embeds those pages in
 ``<iframe srcdoc>`` elements, which costs the server loop nothing but sending
 text. BokehJS is loaded by each frame from the server's own ``static/`` route.
+Each figure scales down to a narrow window (a phone): :func:`_fit_width`.
 """
 
 from __future__ import annotations
@@ -65,6 +66,31 @@ _lock = threading.Lock()
 _pages: Future | None = None
 
 
+#: Narrowest a plot gets before a row of plots wraps [px] (a phone is 320-430 px wide).
+_MIN_PLOT_WIDTH = 260
+
+
+def _fit_width(obj) -> None:
+    """Let a figure (a Bokeh layout of fixed-size plots and captions) fit a narrow window.
+
+    Each plot scales to the width available, at most its designed width and keeping its aspect
+    ratio; a row of plots wraps once they would be narrower than :data:`_MIN_PLOT_WIDTH`;
+    captions follow the width. On a wide screen the figure is as designed.
+    """
+    from bokeh.models import LayoutDOM, Plot, Row
+
+    for model in obj.select({"type": LayoutDOM}):
+        if isinstance(model, Plot) and model.width is not None:
+            model.update(sizing_mode="scale_width", max_width=model.width,
+                         min_width=min(model.width, _MIN_PLOT_WIDTH))
+        elif model.width is not None:  # a caption
+            model.update(sizing_mode="stretch_width", max_width=model.width)
+        else:  # a row or column
+            model.sizing_mode = "stretch_width"
+            if isinstance(model, Row):
+                model.stylesheets = [*model.stylesheets, ":host { flex-wrap: wrap; }"]
+
+
 def _render(future: Future) -> None:
     """Build every figure and write it as a standalone HTML page (runs in a worker thread)."""
     from bokeh.embed import file_html
@@ -75,6 +101,7 @@ def _render(future: Future) -> None:
         resources = Resources(mode="server", root_url="./")
         pages = {}
         for name, obj in figures.build_all(caption=True).items():
+            _fit_width(obj)
             page = file_html(obj, resources=resources, title=name)
             pages[name] = page.replace("</body>", _FIT_FRAME + "</body>")
         future.set_result(pages)

@@ -9,6 +9,7 @@ screenshots of every lesson step at both sizes are ``scripts/lesson_screenshots.
 from __future__ import annotations
 
 import re
+import time
 
 import numpy as np
 import pytest
@@ -52,6 +53,37 @@ CANVASES_JS = """() => {
   };
   walk(document);
   return out;
+}"""
+
+#: The paper-figure frames: [frames, frames with a drawn canvas, the [left, right] of every
+#: drawn canvas inside them in page coordinates] (through shadow roots and into the frames).
+PAPER_CANVASES_JS = """() => {
+  const frames = [];
+  const boxes = [];
+  const walk = (root, found) => {
+    for (const el of root.querySelectorAll("*")) {
+      found(el);
+      if (el.shadowRoot) walk(el.shadowRoot, found);
+    }
+  };
+  walk(document, (el) => {
+    if (el.tagName === "IFRAME" && el.classList.contains("paper-figure")) frames.push(el);
+  });
+  let drawn = 0;
+  for (const frame of frames) {
+    const doc = frame.contentDocument;
+    if (!doc || !doc.body) continue;
+    const left = frame.getBoundingClientRect().left;
+    const mine = [];
+    walk(doc, (el) => {
+      if (el.tagName !== "CANVAS") return;
+      const r = el.getBoundingClientRect();
+      if (r.width > 0 && r.height > 0) mine.push([left + r.left, left + r.right]);
+    });
+    if (mine.length) drawn += 1;
+    boxes.push(...mine);
+  }
+  return [frames.length, drawn, boxes];
 }"""
 
 #: The computed font size [px] of the first element of class `css` (through shadow roots).
@@ -136,6 +168,20 @@ def test_small_screens_do_not_scroll_sideways(server, page, width, height):
     status = p.locator(STATUS).first.bounding_box()
     assert sidebar["y"] + sidebar["height"] <= status["y"]
     assert sidebar["width"] >= width - 30
+    # The paper-figures tab: each figure (fixed-size plots of up to 1200 px) scales to the width.
+    p.get_by_text("Paper figures", exact=True).first.click()
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        frames, drawn, boxes = p.evaluate(PAPER_CANVASES_JS)
+        if frames >= 10 and drawn == frames:
+            break
+        p.wait_for_timeout(250)
+    assert frames >= 10 and drawn == frames, (frames, drawn)
+    p.wait_for_timeout(500)  # the plots have scaled to their frames
+    frames, drawn, boxes = p.evaluate(PAPER_CANVASES_JS)
+    outside = [b for b in boxes if b[0] < -0.5 or b[1] > width + 0.5]
+    assert not outside, outside
+    assert p.evaluate("() => document.documentElement.scrollWidth") <= width
     p.set_viewport_size({"width": 1600, "height": 1300})
 
 
