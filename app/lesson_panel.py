@@ -212,11 +212,12 @@ class LessonPanel(pn.viewable.Viewer):
         self.picker = pn.widgets.Select(options=options, value=self.lesson, width=300,
                                         css_classes=["lesson-picker"], margin=(5, 10))
         self.picker.param.watch(lambda e: setattr(self, "lesson", e.new), "value")
-        self.prev_button = pn.widgets.Button(label="◀ Prev", width=90, css_classes=["lesson-prev"],
-                                             margin=(5, 5))
-        self.next_button = pn.widgets.Button(label="Next ▶", width=90, color="primary",
+        # min_width: a button grows with its text in presentation mode (app.presentation)
+        self.prev_button = pn.widgets.Button(label="◀ Prev", min_width=90,
+                                             css_classes=["lesson-prev"], margin=(5, 5))
+        self.next_button = pn.widgets.Button(label="Next ▶", min_width=90, color="primary",
                                              css_classes=["lesson-next"], margin=(5, 5))
-        self.answer_button = pn.widgets.Button(label="Show answer", width=130,
+        self.answer_button = pn.widgets.Button(label="Show answer", min_width=130,
                                                css_classes=["lesson-show-answer"], margin=(5, 5))
         self.prev_button.on_click(lambda e: self.go("prev"))
         self.next_button.on_click(lambda e: self.go("next"))
@@ -242,11 +243,10 @@ class LessonPanel(pn.viewable.Viewer):
 
     def __panel__(self):
         # Called when the explorer lays out its page, after building its presentation mode:
-        # a presenter clicks these from across the room.
+        # a presenter clicks these buttons from across the room.
         presentation = getattr(self.explorer, "presentation", None)
         if presentation is not None:
-            presentation.add_controls(
-                (self.picker, self.prev_button, self.next_button, self.answer_button))
+            presentation.add_controls(self.controls)
         return self.card
 
     # ------------------------------------------------------------- navigation

@@ -5,11 +5,15 @@ every text of every Bokeh figure of the page is set to at least :data:`MIN_PLOT_
 (titles, axis labels, tick labels, legends, labels, colour bars: every ``*text_font_size``
 property of every model of the figures), line widths grow by :data:`LINE_WIDTH_FACTOR` and
 figure heights by :data:`HEIGHT_FACTOR`, and
-the status and lesson texts are set in :data:`PRESENT_TEXT_PX`, and the controls a presenter
-clicks (its own buttons and those given to :meth:`Presentation.add_controls`, e.g. the lesson's
-Prev / Next) get :data:`PRESENT_CONTROL_PX` text, :data:`PRESENT_CONTROL_HEIGHT` and
-:data:`CONTROL_WIDTH_FACTOR` times their width. Leaving the mode restores each value that was
-changed.
+the status and lesson texts are set in :data:`PRESENT_TEXT_PX`, and the buttons a presenter
+clicks (the mode's own and those of the layouts given to :meth:`Presentation.add_controls`,
+e.g. the lesson's Prev / Next) get :data:`PRESENT_CONTROL_PX` text and
+:data:`PRESENT_CONTROL_HEIGHT`. Leaving the mode restores each value that was changed.
+
+The buttons are enlarged by two CSS custom properties set on their layout (inherited through
+the shadow roots by :data:`CONTROL_STYLESHEET`, given to each button once): one change per
+layout, not a re-render and re-layout per button (that tripled the time to enter and leave the
+mode on a busy machine).
 
 :class:`Presentation` is an :class:`app.url.UrlPart`: ``present`` is kept in the URL like
 the lesson's ``lesson`` and ``step``, so a projected link opens in presentation mode.
@@ -27,7 +31,7 @@ from bokeh.models import Plot
 from app import markup
 
 __all__ = ["Presentation", "MIN_PLOT_TEXT_PX", "PRESENT_TEXT_PX", "PRESENT_CONTROL_PX",
-           "PRESENT_CONTROL_HEIGHT", "font_px"]
+           "PRESENT_CONTROL_HEIGHT", "CONTROL_STYLESHEET", "font_px"]
 
 #: Smallest text of a plot in presentation mode [px] (readable from the back of a room
 #: at 1920x1080: 18 px is about a 1/60 of the height).
@@ -41,11 +45,15 @@ LINE_WIDTH_FACTOR = 1.6
 #: would otherwise come out of the plotting area.
 HEIGHT_FACTOR = 1.25
 
-#: Text [px] and height [px] of the buttons and selects a presenter clicks from across a
-#: room (a browser's default button is 13 px text, 31 px tall), and their growth in width.
+#: Text [px] and height [px] of the buttons a presenter clicks from across a room (Bokeh's
+#: buttons: 12 px text, 28 px tall). A button's ``min_width`` (not ``width``) lets it grow to
+#: fit the larger text.
 PRESENT_CONTROL_PX = 20
 PRESENT_CONTROL_HEIGHT = 48
-CONTROL_WIDTH_FACTOR = 1.4
+#: In each button's shadow root: text and height follow two custom properties of an ancestor,
+#: Bokeh's own size where they are unset.
+CONTROL_STYLESHEET = (".bk-btn { font-size: var(--present-control-font-size, var(--font-size)); "
+                      "min-height: var(--present-control-height, 0px); }")
 
 _PX_PER = {"px": 1.0, "pt": 4.0 / 3.0, "em": 16.0, "rem": 16.0}
 
@@ -91,25 +99,29 @@ class Presentation(pn.viewable.Viewer):
         super().__init__(**params)
         self.sidebar, self._figures, self.texts = sidebar, figures, list(texts)
         self._saved: dict[tuple[int, str], tuple[object, object]] = {}
-        self.button = pn.widgets.Button(label="Present", width=150, css_classes=["present-button"],
-                                        margin=(5, 10))
+        self.button = pn.widgets.Button(label="Present", min_width=150,
+                                        css_classes=["present-button"], margin=(5, 10))
         self.button.on_click(lambda event: setattr(self, "present", not self.present))
-        self.controls_toggle = pn.widgets.Toggle(label="Controls", width=110, visible=False,
+        self.controls_toggle = pn.widgets.Toggle(label="Controls", min_width=110, visible=False,
                                                  css_classes=["controls-toggle"], margin=(5, 5))
         self.controls_toggle.link(self, value="show_controls")
-        self.controls: list = [self.button, self.controls_toggle]
+        self.control_layouts: list = []
+        self.add_controls(pn.Row(self.button, self.controls_toggle, margin=0))
         self.param.watch(self._apply, ["present", "show_controls"])
 
-    def add_controls(self, widgets: Iterable) -> None:
-        """Also enlarge ``widgets`` (Panel buttons, selects) in presentation mode."""
-        for widget in widgets:
-            if all(widget is not known for known in self.controls):
-                self.controls.append(widget)
-                if self.present:
-                    self._restyle_control(widget, True)
+    def add_controls(self, layout) -> None:
+        """Also enlarge the buttons (and toggles) of the Panel ``layout`` in presentation mode."""
+        if any(layout is known for known in self.control_layouts):
+            return
+        for widget in layout.select(lambda o: isinstance(o, pn.widgets.Button | pn.widgets.Toggle)):
+            if CONTROL_STYLESHEET not in widget.stylesheets:
+                widget.stylesheets = [*widget.stylesheets, CONTROL_STYLESHEET]
+        self.control_layouts.append(layout)
+        if self.present:
+            self._style(layout, self._control_styles(), True)
 
     def __panel__(self):
-        return pn.Row(self.button, self.controls_toggle, margin=0)
+        return self.control_layouts[0]
 
     # ------------------------------------------------------------------ styling
     def _apply(self, *events) -> None:
@@ -132,34 +144,31 @@ class Presentation(pn.viewable.Viewer):
                     self._set(model, name, on, str, self._bigger_font)
                 elif name == "line_width":
                     self._set(model, name, on, int | float, lambda v: v * LINE_WIDTH_FACTOR)
-        size = f"{PRESENT_TEXT_PX}px"
         for pane in self.texts:
-            styles = dict(pane.styles)
-            key = (id(pane), "font-size")
-            if on:
-                self._saved.setdefault(key, (pane, styles.get("font-size")))
-                styles["font-size"] = size
-            elif key in self._saved:
-                styles["font-size"] = self._saved.pop(key)[1]
-            pane.styles = {k: v for k, v in styles.items() if v is not None}
-        for widget in self.controls:
-            self._restyle_control(widget, on)
+            self._style(pane, {"font-size": f"{PRESENT_TEXT_PX}px"}, on)
+        for layout in self.control_layouts:
+            self._style(layout, self._control_styles(), on)
 
-    def _restyle_control(self, widget, on: bool) -> None:
-        """Text size (a stylesheet in the widget's shadow root), height and width."""
-        key = (id(widget), "control")
-        if on and key not in self._saved:
-            self._saved[key] = (widget, (widget.stylesheets, widget.height, widget.width))
-            css = (f".bk-btn, .bk-input {{ font-size: {PRESENT_CONTROL_PX}px; "
-                   f"min-height: {PRESENT_CONTROL_HEIGHT}px; }}")
-            widget.param.update(
-                stylesheets=[*widget.stylesheets, css],
-                height=max(widget.height or 0, PRESENT_CONTROL_HEIGHT),
-                width=None if widget.width is None else round(widget.width
-                                                              * CONTROL_WIDTH_FACTOR))
-        elif not on and key in self._saved:
-            stylesheets, height, width = self._saved.pop(key)[1]
-            widget.param.update(stylesheets=stylesheets, height=height, width=width)
+    @staticmethod
+    def _control_styles() -> dict[str, str]:
+        return {"--present-control-font-size": f"{PRESENT_CONTROL_PX}px",
+                "--present-control-height": f"{PRESENT_CONTROL_HEIGHT}px"}
+
+    def _style(self, obj, values: Mapping[str, str], on: bool) -> None:
+        """Set (``on``) or restore the CSS ``values`` in ``obj.styles``, in one change.
+
+        A style that was not set is restored as None, which BokehJS removes from the element
+        (a key left out of ``styles`` would stay in the browser at its presentation value).
+        """
+        styles = dict(obj.styles)
+        for name, value in values.items():
+            key = (id(obj), name)
+            if on:
+                self._saved.setdefault(key, (obj, styles.get(name)))
+                styles[name] = value
+            elif key in self._saved:
+                styles[name] = self._saved.pop(key)[1]
+        obj.styles = styles
 
     @staticmethod
     def _bigger_font(value: str) -> str:

@@ -8,13 +8,12 @@ SI inputs, and with the velocity scale written from its definition (U0 for plane
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 import pytest
 
 import muI_core as core
-from app.presentation import MIN_PLOT_TEXT_PX, font_px
+from app.presentation import CONTROL_STYLESHEET, MIN_PLOT_TEXT_PX, font_px
 from app.solution import PROFILE_POINTS
 
 
@@ -44,10 +43,14 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     before = _font_sizes(explorer)
     widths = {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()}
     heights = [f.height for f in explorer._figures()]
-    lesson = explorer.lessons
-    buttons = [lesson.picker, lesson.prev_button, lesson.next_button, lesson.answer_button,
-               explorer.presentation.button]
-    sizes = [(b.stylesheets, b.height, b.width) for b in buttons]
+    lesson, presentation = explorer.lessons, explorer.presentation
+    # The buttons a presenter clicks carry the rule whose custom properties the mode sets
+    # (its effect, >= 18 px text and taller, is measured in the browser test).
+    buttons = [lesson.prev_button, lesson.next_button, lesson.answer_button, presentation.button,
+               presentation.controls_toggle]
+    assert all(CONTROL_STYLESHEET in b.stylesheets for b in buttons)
+    assert [presentation.__panel__(), lesson.controls] == presentation.control_layouts
+    assert not any(layout.styles for layout in presentation.control_layouts)
     assert min(font_px(v) for v in before.values()) < MIN_PLOT_TEXT_PX  # else nothing to test
     explorer.presentation.present = True
     during = _font_sizes(explorer)
@@ -59,13 +62,9 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert all(font_px(p.styles["font-size"]) >= 20 for p in explorer.presentation.texts)
     assert all(r.glyph.line_width > widths[r.id] for r in explorer.profiles.lines.values())
     assert all(f.height > h for f, h in zip(explorer._figures(), heights, strict=True))
-    # The buttons a presenter clicks (lesson Prev / Next, Show answer, the picker, Exit): text
-    # of at least 18 px in their shadow root, taller (Panel's default: 31 px) and wider.
-    for b, (_, height, width) in zip(buttons, sizes, strict=True):
-        texts = [font_px(m[1]) for css in b.stylesheets
-                 for m in [re.search(r"font-size:\s*([\d.]+px)", str(css))] if m]
-        assert texts and min(texts) >= MIN_PLOT_TEXT_PX, b
-        assert b.height >= 40 > (height or 0) and b.width > width, b
+    for layout in presentation.control_layouts:
+        assert font_px(layout.styles["--present-control-font-size"]) >= MIN_PLOT_TEXT_PX
+        assert font_px(layout.styles["--present-control-height"]) >= 40
     # The controls stay reachable.
     explorer.presentation.controls_toggle.value = True
     assert explorer.sidebar.visible is True
@@ -73,7 +72,8 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert _font_sizes(explorer) == before
     assert {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()} == widths
     assert [f.height for f in explorer._figures()] == heights
-    assert [(b.stylesheets, b.height, b.width) for b in buttons] == sizes
+    # unset again (None: BokehJS removes the property from the element)
+    assert not any(any(layout.styles.values()) for layout in presentation.control_layouts)
     assert explorer.sidebar.visible is True and explorer.presentation.show_controls is False
     assert explorer.status.styles["font-size"] == "14px"
 

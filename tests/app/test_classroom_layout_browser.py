@@ -142,6 +142,8 @@ def test_present_mode_has_big_plot_text_no_sidebar_and_exits(server, page):
     p.wait_for_function(f"(el) => ({BUTTON_FONT_JS})(el) < 18",
                         arg=buttons[1].element_handle(), timeout=10_000)
     assert all(b.bounding_box()["height"] < 40 for b in buttons)
+    # a text that had no size of its own loses the presentation's (not left at 24 px)
+    assert p.evaluate(COMPUTED_FONT_JS, "lesson-position") < 20
     p.set_viewport_size({"width": 1600, "height": 1300})
 
 
