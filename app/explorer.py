@@ -31,7 +31,7 @@ import panel as pn  # noqa: E402
 import param  # noqa: E402
 
 import muI_core as core  # noqa: E402
-from app import markup, sessions  # noqa: E402
+from app import markup, patch_messages, sessions  # noqa: E402
 from app.equations import EQUATIONS_MARKDOWN  # noqa: E402
 from app.lesson_panel import LessonPanel  # noqa: E402
 from app.nonlocal_panel import NonlocalPanel  # noqa: E402
@@ -386,6 +386,8 @@ def create_app() -> Explorer:
         log.warning("URL ignored: %s", err)
         explorer.url_messages = [f"The URL could not be read ({err}); defaults are shown."]
     sessions.track(explorer)
+    if pn.state.curdoc is not None:
+        patch_messages.install(pn.state.curdoc)  # cheaper messages (~700 models)
     return explorer
 
 
