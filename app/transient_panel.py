@@ -223,6 +223,7 @@ class TransientPanel(pn.viewable.Viewer):
         self._generation = 0  # moves on every cancel: an older job's outcome is discarded
         self._future: concurrent.futures.Future | None = None
         self._sweep_key: Job | None = None
+        self._configuration: str | None = None  # whose controls are shown
         self._build()
         explorer.state.param.watch(self._on_state, ["revision"])
         self._on_state()
@@ -475,7 +476,7 @@ class TransientPanel(pn.viewable.Viewer):
             return
         x = float(getattr(s.numbers, name))
         plot = self.sweeps[name]
-        plot.marker.location = x
+        set_changed(plot.marker, location=x)
         r = self.result
         if self.kind == "start_up" and r is not None and 0 < r.time_to_steady < math.inf:
             plot.point.data = {"x": [x], "t": [float(r.time_to_steady)]}
@@ -484,42 +485,54 @@ class TransientPanel(pn.viewable.Viewer):
 
     # ------------------------------------------------------------ cancelling
     def _on_state(self, *events) -> None:
-        """Inputs changed: cancel a job and the animation (unless they did not change)."""
+        """Inputs changed: cancel a job and the animation (unless they did not change).
+
+        Called on every slider move: it assigns only what changed (:mod:`app.updates`); a
+        move of Λ with nothing computed moves the sweep's marker and nothing else.
+        """
         s = self.explorer.state
         if s.in_transaction:
             return
-        entry = core.CONFIGURATIONS[s.configuration]
-        for kind, button in self.buttons.items():
-            button.visible = entry.solver(kind) is not None
-        stop_names = {q.name for q in entry.stop_numbers} if entry.stop else set()
-        for name, box in self.stop_inputs.items():
-            box.visible = name in stop_names
-        name = VIEWS[s.configuration].transient_sweep
-        self.sweep_button.visible = name is not None
-        for number, plot in self.sweeps.items():
-            plot.pane.visible = number == name
+        if s.configuration != self._configuration:
+            self._configuration = s.configuration
+            self._show_controls(core.CONFIGURATIONS[s.configuration])
         if self._inputs_key is not None and self._inputs_key == self.inputs_key():
             self._mark_sweep()
             return  # a refused change: the animation stays
         self.cancel()
-        if self._sweep_key != self.sweep_job():
+        name = VIEWS[s.configuration].transient_sweep
+        if self._sweep_key is not None and self._sweep_key != self.sweep_job():
             self._sweep_key = None
             for plot in self.sweeps.values():
                 if len(plot.source.data["x"]):
                     plot.source.data = {"x": [], "t": []}
-            self.sweep_note.object = markup.paragraphs([
+        if self._sweep_key is None:  # no sweep shown (none computed, or its inputs changed)
+            entry = core.CONFIGURATIONS[s.configuration]
+            set_changed(self.sweep_note, object=markup.paragraphs([
                 "Press “Compute sweep” (or Start-up) for the time to steady state against "
-                f"{entry.number(name).symbol}."] if name else [])
+                f"{entry.number(name).symbol}."] if name else []))
         self._mark_sweep()
+
+    def _show_controls(self, entry: core.Configuration) -> None:
+        """The buttons, stop inputs and sweep plot of configuration ``entry``."""
+        for kind, button in self.buttons.items():
+            set_changed(button, visible=entry.solver(kind) is not None)
+        stop_names = {q.name for q in entry.stop_numbers} if entry.stop else set()
+        for name, box in self.stop_inputs.items():
+            set_changed(box, visible=name in stop_names)
+        name = VIEWS[entry.key].transient_sweep
+        set_changed(self.sweep_button, visible=name is not None)
+        for number, plot in self.sweeps.items():
+            set_changed(plot.pane, visible=number == name)
 
     def cancel(self) -> None:
         """Forget the running job and the shown transient; remove the transient line."""
         self._generation += 1
         if self._future is not None:
             self._future.cancel()  # only if not started; a started one is discarded
-        self.computing = False
-        self.result, self.kind, self._inputs_key = None, None, None
         # Only what changed (called on every slider move): app.updates.
+        set_changed(self, computing=False, kind=None)
+        self.result, self._inputs_key = None, None
         set_changed(self.player, direction=0, visible=False)
         self.explorer.profiles.show_transient()
         set_changed(self.status, object="")

@@ -1,0 +1,79 @@
+"""What one slider move costs the server: one solve, and no assignment of what did not change.
+
+The CPU time itself is measured by ``benchmarks/server_cpu.py`` beside a bare Panel page;
+these tests check the mechanisms it rests on, counted (each fails without its mechanism).
+A ``param`` watcher with ``onlychanged=False`` sees every assignment, equal or not: each
+costs Panel's validation and model bookkeeping although nothing is sent.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from app import solution
+from app.explorer import Explorer
+
+
+@pytest.fixture(scope="module")
+def explorer():
+    return Explorer()
+
+
+@pytest.fixture
+def moved(explorer):
+    """A function moving the Λ slider as the browser does (its ``_process_events``)."""
+    explorer.state.reset()
+    explorer.state.commit((explorer.state, "configuration", "plane_shear"))
+    slider = explorer.sliders["Lambda"].slider
+
+    def move(Lambda: float) -> None:
+        slider._process_events({"value": math.log10(Lambda)})
+        assert explorer.state.numbers.Lambda == pytest.approx(Lambda, rel=1e-3)
+
+    move(12.0)  # warm: the first move of a page builds its caches
+    return move
+
+
+def _assignments(objects_params) -> list:
+    """Every assignment to these ``(object, [names])``, equal values included."""
+    seen = []
+    for obj, names in objects_params:
+        obj.param.watch(lambda *events: seen.extend((e.obj, e.name) for e in events), names,
+                        onlychanged=False)
+    return seen
+
+
+def test_a_move_of_lambda_assigns_nothing_in_the_transient_panel(explorer, moved):
+    t = explorer.transient
+    seen = _assignments([
+        (t, ["computing", "kind"]),
+        *((b, ["visible"]) for b in (*t.buttons.values(), *t.stop_inputs.values(),
+                                     t.sweep_button, *(p.pane for p in t.sweeps.values()))),
+        (t.sweep_note, ["object"]), (t.status, ["object"]),
+        (t.message, ["object", "visible"]), (t.player, ["visible", "direction"])])
+    marker = t.sweeps["Lambda"].marker
+    for Lambda in (15.0, 25.0):
+        moved(Lambda)
+        assert marker.location == pytest.approx(Lambda, rel=1e-3)  # what it shows: Λ
+    assert seen == []
+
+
+def test_a_move_is_solved_once(explorer, moved, monkeypatch):
+    calls = []
+    real = solution.solve
+
+    def counted(*args, **kwargs):
+        calls.append(args[0])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr("app.state.solve", counted)
+    for Lambda in (15.0, 25.0, 40.0):
+        moved(Lambda)
+    assert calls == ["plane_shear"] * 3
+    # A refused change is solved to check it, and nothing more is drawn.
+    state = explorer.state
+    before = state.numbers.Lambda
+    assert state.commit((state.numbers, "Lambda", -1.0))
+    assert state.numbers.Lambda == before and len(calls) == 3  # refused by its bounds
