@@ -347,8 +347,12 @@ class ExplorerState(param.Parameterized):
         params.setdefault("numbers", FlowNumbers())
         params.setdefault("si", PhysicalUnits())
         self._depth = 0
-        self._solved: tuple[tuple, Solution] | None = None
+        # The inputs and their solution, read once per change (forgotten by _forget).
+        self._inputs: dict[str, object] | None = None
+        self._solved: Solution | None = None
         super().__init__(**params)
+        for obj, names in self.synced_objects():
+            obj.param.watch(self._forget, list(names))
         self.si.param.watch(self._apply_si, list(PhysicalUnits.url_parameters))
         self.param.watch(self._apply_si, ["units", "configuration"])
         self._apply_si()
@@ -582,7 +586,8 @@ class ExplorerState(param.Parameterized):
 
     def snapshot(self) -> list[tuple[param.Parameterized, dict[str, object]]]:
         """The values of every URL parameter, for :meth:`restore`."""
-        return [(obj, {n: getattr(obj, n) for n in names}) for obj, names in self.synced_objects()]
+        inputs = self._read_inputs()
+        return [(obj, {n: inputs[n] for n in names}) for obj, names in self.synced_objects()]
 
     def restore(self, snapshot: list[tuple[param.Parameterized, dict[str, object]]]) -> None:
         """Set back the values of a :meth:`snapshot` (only those that differ), as one change."""
@@ -605,32 +610,39 @@ class ExplorerState(param.Parameterized):
         self.param.update(refusal=problem, revision=self.revision + 1)
 
     # ----------------------------------------------------------------- solving
+    def _forget(self, *events) -> None:
+        """An input changed: the inputs and the solution read before are stale."""
+        self._inputs = self._solved = None
+
+    def _read_inputs(self) -> dict[str, object]:
+        """Every input by name, read once after each change (the URL parameters' names)."""
+        if self._inputs is None:
+            self._inputs = {n: getattr(obj, n) for obj, names in self.synced_objects()
+                            for n in names}
+        return self._inputs
+
     def parameters(self) -> dict[str, object]:
         """Every input as a flat ``name -> value`` mapping (CSV header, tests)."""
-        out: dict[str, object] = {}
-        for obj, names in self.synced_objects():
-            out.update({n: getattr(obj, n) for n in names})
-        return out
+        return dict(self._read_inputs())
 
     def solve(self) -> Solution:
         """Solve the current configuration (:func:`app.solution.solve`); never raises.
 
         Input the solver refuses or fails on gives a Solution with ``valid=False``
         and a readable message (never a traceback, never NaN in the profile). The
-        last solution is cached: a change is solved once to check it and once more
-        for free to show it.
+        solution is kept until an input changes: a change is solved once, to check it,
+        and shown from that same solution.
         """
+        if self._solved is not None:
+            return self._solved
         params = self.parameters()
-        key = tuple(params.items())
-        if self._solved is not None and self._solved[0] == key:
-            return self._solved[1]
         try:
             rheology = self.rheology.rheology()
         except core.MuIError as err:
             rheology = err
-        numbers = {name: getattr(self.numbers, name) for name in FlowNumbers.url_parameters}
+        numbers = {name: params[name] for name in FlowNumbers.url_parameters}
         si = self.si_inputs() if self.units == "si" else None
         sol = solve(self.configuration, numbers, rheology, si, params, model=self.model,
                     form=self.form)
-        self._solved = (key, sol)
+        self._solved = sol
         return sol

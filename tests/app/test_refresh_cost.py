@@ -77,3 +77,25 @@ def test_a_move_is_solved_once(explorer, moved, monkeypatch):
     before = state.numbers.Lambda
     assert state.commit((state.numbers, "Lambda", -1.0))
     assert state.numbers.Lambda == before and len(calls) == 3  # refused by its bounds
+
+
+def test_a_move_reads_the_state_s_inputs_once(explorer, moved, monkeypatch):
+    """~40 parameter reads: once per change (then kept), not for each reader of a move."""
+    state = explorer.state
+    reads = []
+    real = type(state).synced_objects
+
+    def counted(self):
+        reads.append(1)
+        return real(self)
+
+    moved(15.0)
+    monkeypatch.setattr(type(state), "synced_objects", counted)
+    for Lambda in (25.0, 40.0):
+        moved(Lambda)
+    # Each move: its check solve reads the new inputs; the snapshot before it (to restore a
+    # refused change), the redraw and the transient panel use what was read.
+    assert len(reads) == 2 * 2  # per move: the one read, and the snapshot's loop over names
+    # The inputs are read again after any change, a direct assignment included.
+    state.numbers.alpha = 0.2
+    assert state.parameters()["alpha"] == 0.2 and state.solve().parameters["alpha"] == 0.2
