@@ -29,11 +29,15 @@ from collections.abc import Callable
 import panel as pn
 import param
 from bokeh.models import CustomJSTickFormatter
+from param.parameterized import _syncing
 
 from app.updates import set_changed
 
 __all__ = ["HTMLText", "ImmediateFloatSlider", "NumberBox", "ParameterSlider", "ParameterInput",
            "bind_choice", "direct_commit"]
+
+#: The browser events of a slider that :meth:`ImmediateFloatSlider._process_value_events` takes.
+_VALUE_EVENTS = frozenset({"value", "value_throttled"})
 
 _LOG_FORMAT = "return Number(Math.pow(10, tick).toPrecision(3)).toString();"
 
@@ -129,10 +133,40 @@ class ImmediateFloatSlider(_DesignOnlyForStyles, pn.widgets.FloatSlider):
     def _process_events(self, events: dict[str, typing.Any]) -> None:
         settles = "value_throttled" in events
         self.moving = not settles and ("value" in events or self.moving)
-        super()._process_events(events)
+        if events.keys() <= _VALUE_EVENTS and not pn.config.throttled:
+            self._process_value_events(events)
+        else:
+            super()._process_events(events)
         if settles:
             for callback in self._on_settle:
                 callback()
+
+    def _process_value_events(self, events: dict[str, typing.Any]) -> None:
+        """Panel's ``Reactive._process_events`` (Panel 1.9) for a value from the browser.
+
+        The same steps, but Panel makes every parameter of the widget writable around the
+        change (``edit_readonly``: four ``Parameter.__setattr__`` per parameter, ~0.3 ms
+        per move), where this unlocks only those that are locked (``value_throttled``),
+        for as long. No busy flag either way (``_busy__ignore``), no debug log line.
+        """
+        doc = pn.state.curdoc
+        if events and doc:
+            self._in_process__events[doc] = events
+        # This instance's own copies (self.param[name]): a class's parameter is never unlocked.
+        locked = [(p, p.readonly, p.constant) for p in (
+            self.param[name] for name, p in self.param.objects("existing").items()
+            if p.readonly or p.constant)]
+        try:
+            params = self._process_property_change(events)
+            for p, _, _ in locked:
+                p.readonly = p.constant = False
+            with _syncing(self, list(params)):
+                self.param.update(**params)
+        finally:
+            for p, readonly, constant in locked:
+                p.readonly, p.constant = readonly, constant
+            if doc and doc in self._in_process__events:
+                del self._in_process__events[doc]
 
     @property
     def _priority_changes(self) -> list[str]:

@@ -83,6 +83,34 @@ def test_a_slider_move_does_not_touch_the_process_wide_busy_flag(monkeypatch):
     assert len(added) == 1 and stock.value == 0.7
 
 
+@pytest.mark.parametrize("events", [{"value": 0.7}, {"value_throttled": 0.7},
+                                    {"value": 0.7, "value_throttled": 0.7}])
+def test_slider_values_are_processed_as_panel_does_without_unlocking_every_parameter(
+        events, monkeypatch):
+    import panel.reactive
+
+    unlocked = []
+    real = panel.reactive.edit_readonly
+    monkeypatch.setattr(panel.reactive, "edit_readonly",
+                        lambda obj: unlocked.append(obj) or real(obj))
+    seen = {}
+    sliders = {"ours": ImmediateFloatSlider(start=0.0, end=1.0, value=0.5),
+               "stock": pn.widgets.FloatSlider(start=0.0, end=1.0, value=0.5)}  # control
+    for key, slider in sliders.items():
+        slider.param.watch(lambda *evs, key=key: seen.setdefault(key, []).extend(
+            (e.name, e.new) for e in evs), ["value", "value_throttled"])
+        slider._process_events(dict(events))
+    assert seen["ours"] == seen["stock"] and seen["ours"]
+    ours, stock = ({k: v for k, v in s.param.values().items() if k != "name"}
+                   for s in sliders.values())
+    assert ours == stock
+    assert unlocked == [sliders["stock"]]  # Panel's unlocks every parameter, ours does not
+    # The locked parameter is locked again (Panel's may leave this instance's copy of it
+    # unlocked: the copy is made while the class's parameter is unlocked).
+    assert sliders["ours"].param["value_throttled"].constant
+    assert type(sliders["ours"]).param["value_throttled"].constant
+
+
 def test_the_url_waits_for_the_end_of_a_drag_then_holds_the_value_let_go_at():
     from app.explorer import Explorer
     from app.url import bind_url
