@@ -10,7 +10,7 @@ properties), which costs about as much as sending. A slider move of the explorer
 from __future__ import annotations
 
 import numpy as np
-import param
+from bokeh.core.has_props import HasProps
 
 __all__ = ["set_changed", "set_columns"]
 
@@ -26,13 +26,18 @@ def set_changed(obj, **values) -> None:
     >>> label.text, label.x
     ('b', 0.0)
     """
-    changed = {k: v for k, v in values.items() if getattr(obj, k) != v}
-    if not changed:
+    if isinstance(obj, HasProps):
+        # A value set before is read from Bokeh's own store (what the property's getter
+        # returns, without its descriptor machinery); a default through the getter.
+        set_before = obj._property_values
+        changed = {k: v for k, v in values.items()
+                   if (set_before[k] if k in set_before else getattr(obj, k)) != v}
+        if changed:
+            obj.update(**changed)
         return
-    if isinstance(obj, param.Parameterized):
+    changed = {k: v for k, v in values.items() if getattr(obj, k) != v}
+    if changed:
         obj.param.update(**changed)
-    else:
-        obj.update(**changed)
 
 
 def set_columns(source, data: dict[str, np.ndarray]) -> None:

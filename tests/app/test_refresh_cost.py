@@ -99,3 +99,28 @@ def test_a_move_reads_the_state_s_inputs_once(explorer, moved, monkeypatch):
     # The inputs are read again after any change, a direct assignment included.
     state.numbers.alpha = 0.2
     assert state.parameters()["alpha"] == 0.2 and state.solve().parameters["alpha"] == 0.2
+
+
+def test_set_changed_reads_bokeh_s_store_and_sees_what_the_getter_sees(monkeypatch):
+    from bokeh.core.property.descriptors import PropertyDescriptor
+    from bokeh.models import Label, Range1d
+
+    from app.updates import set_changed
+
+    label, span = Label(text="a", x=1.0), Range1d(start=0.5, end=1.5)
+    reads = []
+    real = PropertyDescriptor.__get__
+    monkeypatch.setattr(PropertyDescriptor, "__get__",
+                        lambda self, obj, owner=None: reads.append(self.name)
+                        or real(self, obj, owner))
+    set_changed(label, text="a", x=1.0)  # set before: compared without the getter
+    set_changed(span, start=0.5, end=1.5)
+    assert reads == []
+    set_changed(span, start=0.5, end=2.0)
+    assert span.end == 2.0
+    reads.clear()
+    set_changed(label, text_color="red")  # a default: read through the getter
+    assert reads[0] == "text_color" and label.text_color == "red"
+    reads.clear()
+    set_changed(label, text="a", text_color="red")  # both set now
+    assert reads == []
