@@ -4,8 +4,9 @@ One protocol session (``benchmarks/load.py``'s :class:`~benchmarks.load.Protocol
 what a browser tab is to the server) per page moves its slider ``--moves`` times, each
 move sent when the previous one is answered and its messages have settled (a pause of
 ``--gap`` s). The server's process CPU time (user + system, ``/proc``) over the moves,
-minus its idle CPU over as long (measured before, no move), divided by the moves, is the
-CPU a move costs: robust on a loaded machine, where the wall clock is not.
+minus its idle CPU over as long (measured before and after, no move; the lower kept),
+divided by the moves, is the CPU a move costs: robust on a loaded machine, where the
+wall clock is not.
 
 With ``--profile OUT`` the server runs under :mod:`cProfile` on its CPU clock
 (``time.process_time``) and writes the statistics to ``OUT`` when it stops (read them
@@ -41,6 +42,14 @@ __all__ = ["measure", "main"]
 MAX_MOVES = 1000
 
 
+async def _idle_per_s(server: serving.Server, seconds: float = 2.0) -> float:
+    """The server's CPU seconds per second while nothing is asked of it."""
+    idle0 = server.sample()
+    await asyncio.sleep(seconds)
+    idle1 = server.sample()
+    return (idle1.cpu - idle0.cpu) / (idle1.time - idle0.time)
+
+
 async def _cpu_per_move(server: serving.Server, target: Target, moves: int,
                         gap: float) -> tuple[float, float]:
     """(CPU ms per move net of idle, idle CPU ms per s) of ``server`` for ``target``."""
@@ -52,15 +61,16 @@ async def _cpu_per_move(server: serving.Server, target: Target, moves: int,
             await session.move(slider, value)
             await asyncio.sleep(gap)
         await asyncio.sleep(2.0)  # the previous run's session is destroyed meanwhile
-        idle0 = server.sample()
-        await asyncio.sleep(2.0)
-        idle1 = server.sample()
-        idle_per_s = (idle1.cpu - idle0.cpu) / (idle1.time - idle0.time)
+        idle_before = await _idle_per_s(server)
         before = server.sample()
         for i in range(moves):
             await session.move(slider, target.values[i % len(target.values)])
             await asyncio.sleep(gap)
         after = server.sample()
+        # Idle CPU read before and after the moves, the lower one kept: a stray burst in
+        # one window (a garbage collection, the previous session's teardown) would be
+        # subtracted from every move.
+        idle_per_s = min(idle_before, await _idle_per_s(server))
         busy = (after.cpu - before.cpu) - idle_per_s * (after.time - before.time)
         return 1e3 * busy / moves, 1e3 * idle_per_s
     finally:
