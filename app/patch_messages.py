@@ -10,9 +10,11 @@ indexing was ~1.5 ms of the server's CPU per move, a sixth of it.
 :func:`install` makes one document look its models up when they are met instead: the
 same references (a model of the document that is not new this message is sent as a
 reference, any other one in full), the same incoming patches applied, without building
-the index. Other documents of the process (another app, the bare Panel page of the
-benchmarks) keep Bokeh's own code. Private Bokeh API, pinned in ``pyproject.toml``
-(``bokeh>=3.9,<3.10``) and checked against Bokeh's own functions by
+the index. The one difference: a model is looked up when it is met rather than in a copy
+taken when the message starts (nothing adds models to a document while a message is encoded
+or decoded, so the answers are the same). Other documents of the process (another app, the
+bare Panel page of the benchmarks) keep Bokeh's own code. Private Bokeh API, pinned in
+``pyproject.toml`` (``bokeh>=3.9,<3.10``) and checked against Bokeh's own functions by
 ``tests/app/test_patch_messages.py``.
 """
 
