@@ -31,7 +31,7 @@ import panel as pn  # noqa: E402
 import param  # noqa: E402
 
 import muI_core as core  # noqa: E402
-from app import markup, sessions  # noqa: E402
+from app import markup, paint_fixes, sessions  # noqa: E402
 from app.equations import EQUATIONS_MARKDOWN  # noqa: E402
 from app.lesson_panel import LessonPanel  # noqa: E402
 from app.nonlocal_panel import NonlocalPanel  # noqa: E402
@@ -423,4 +423,5 @@ PAGE_TEMPLATE = (
 
 if pn.state.served:
     pn.state.curdoc.template = PAGE_TEMPLATE
+    paint_fixes.install(pn.state.curdoc)
     create_app().page().servable(title="μ(I) explorer")

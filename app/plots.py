@@ -196,8 +196,6 @@ class ProfileFigures:
         self.hovers["u_linear"] = HoverTool(mode="hline", renderers=[self.u_linear_line])
         self.fig_u.add_tools(self.hovers["u_linear"])
         self._set_tooltips(None)
-        # The automatic x range follows the profile only (not the full-width strips).
-        self.fig_I.x_range.renderers = [I_line]
         # Regime marks: one source per mark name, drawn as full-width strips on every panel.
         self.regions = {name: ColumnDataSource(data={"y0": [], "y1": []}, name=f"region_{name}")
                         for name in MARK_STYLES}
@@ -252,6 +250,9 @@ class ProfileFigures:
         self.transient_item.visible = False
         # x ranges that always include the reference lines (μs, μ2, Φmax and its 2 % band).
         self.fig_phi.x_range = Range1d(0.58, 0.605, name="phi_range")
+        # I's range is set with the data (_set_ranges), not a DataRange1d: BokehJS fits a
+        # data range during the paint that follows new data, then paints the plot again.
+        self.fig_I.x_range = Range1d(0.0, 1.0, name="I_range")
         self.fig_mu.x_range = Range1d(0.0, 1.0, name="mu_range")
         for fig in self.figures:
             fig.toolbar.autohide = True  # narrow panels: the toolbar shows on hover only
@@ -310,9 +311,10 @@ class ProfileFigures:
         self.transient_line.visible = self.transient_item.visible = shown
 
     def _set_ranges(self, data: dict) -> None:
-        """The shared y range over the layer and the u range over both velocity profiles.
+        """The shared y range over the layer, the u range over both velocity profiles, I's.
 
-        Each with its y* / u* twin in proportion, and as the Reset tool's target.
+        Each with its y* / u* twin in proportion, and as the Reset tool's target; I's range
+        pads the data by 5 % on each side (what a Bokeh DataRange1d did).
         """
         y_end = float(data["y"][-1]) or 1.0
         set_changed(self.y_range, start=0.0, end=y_end, bounds=(0.0, y_end), reset_start=0.0,
@@ -323,6 +325,11 @@ class ProfileFigures:
         lo, hi = lo - (pad if lo < 0 else 0.0), hi + pad
         set_changed(self.fig_u.x_range, start=lo, end=hi, reset_start=lo, reset_end=hi)
         set_changed(self.u_star, start=lo / self.u_scale, end=hi / self.u_scale)
+        inertial = data["I"][np.isfinite(data["I"])]
+        lo, hi = (float(np.min(inertial)), float(np.max(inertial))) if inertial.size else (0, 1)
+        pad = 0.05 * (hi - lo) if hi > lo else 0.05 * abs(hi) or 1.0
+        set_changed(self.fig_I.x_range, start=lo - pad, end=hi + pad, reset_start=lo - pad,
+                    reset_end=hi + pad)
 
     def _set_tooltips(self, axes: dict | None, y_symbol: str = "y") -> None:
         """Hover tooltips in the axes' units: y*, u* or y [mm], u [m/s | mm/s], stresses [Pa]."""
