@@ -1,33 +1,40 @@
-"""Two BokehJS 3.9 behaviours that made every repaint of a plot force ~15 style recalculations.
+"""Three BokehJS 3.9 behaviours that made each plot repaint cost several style recalculations.
 
-Measured with a Chrome trace of Λ moves (``benchmarks/browser_trace.py``): one move repaints
-six plots, and each plot's paint spent most of its time in forced style recalculations
-(``getPropertyValue`` ~35 ms of JS per move, ~60 style recalculations per move). Two BokehJS
-behaviours combine:
+Found with a Chrome trace of Λ moves (``benchmarks/browser_trace.py``): one move repaints
+six plots, and before these fixes the paints spent most of their time in forced style
+recalculations (``getPropertyValue`` ~35 ms of JS and ~60 style recalculations per move):
 
 * **Every renderer rewrites its ``<style>`` at every paint.** ``RendererView.paint`` calls
-  ``update_position``, which sets the ``textContent`` of the renderer's position stylesheet
-  (``core/dom`` ``InlineStyleSheet._update``) even when the text is the same; any write
-  dirties the document's style.
+  ``update_position``, which sets the text of the renderer's position stylesheet
+  (``core/dom`` ``InlineStyleSheet._update``) even when it is the same; any write dirties
+  the document's style.
 * **Every visual property read asks the computed style.** ``VisualProperties._get_css_value``
   (``core/visuals/visual``) reads ``getComputedStyle(el).getPropertyValue("--bk-...")`` for
   each line, fill, hatch and text property drawn, so that CSS custom properties can override
   a colour; with the style dirty, each read forces a recalculation.
+* **A legend rebuilds its items' DOM at every data change** (a canvas, a label and an overlay
+  element per item): it listens to any change reachable from its items, down to the data of
+  the sources of the renderers they list, i.e. to every slider move; the new elements then
+  invalidate the plot's layout.
 
 The fixes, installed once per page by :func:`install` (a ``CustomJS`` run at Bokeh's
 ``document_ready``):
 
 * a stylesheet's text is only written when it changes (the same text leaves the ``<style>``
-  element and the cascade untouched, so nothing else can see the difference);
+  element and the cascade untouched, so nothing can see the difference);
 * ``_get_css_value`` answers "not set" without reading the style: this page defines no
-  ``--bk-*`` custom property (neither do Panel's nor Bokeh's own stylesheets; a browser test
-  checks the page's stylesheets), so the read could only ever return "".
+  ``--bk-*`` custom property (neither do Panel's nor Bokeh's own stylesheets, which a
+  browser test checks), so the read could only ever return "";
+* a legend rebuilds its items only when its entries change, compared the way the legend's
+  own paint compares them (``_should_rerender_items``: same items, same labels), else it only
+  refreshes their muted / hidden state; a change of the legend model itself still
+  re-renders it whole.
 
-Both patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``, the
-script checks that each patched function exists (it leaves BokehJS untouched and says so in
-the console otherwise) and records what it patched in ``window.muIPaintFixes``;
-``tests/app/test_paint_fixes_browser.py`` checks that they are installed and that a repaint
-with nothing changed no longer recalculates style.
+All three patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``; the
+script checks that each patched function exists (it leaves a missing one alone and says so
+in the console) and lists what it patched in ``window.muIPaintFixes``.
+``tests/app/test_paint_fixes_browser.py`` checks that they are installed and what they are
+for: a repaint with nothing changed recalculates no style, a slider move rebuilds no legend.
 """
 
 from __future__ import annotations
@@ -37,7 +44,8 @@ from bokeh.models import CustomJS
 __all__ = ["PAINT_FIXES_JS", "PATCHED", "install"]
 
 #: What the script patches, in the order it reports them in ``window.muIPaintFixes``.
-PATCHED = ("InlineStyleSheet._update", "VisualProperties._get_css_value")
+PATCHED = ("InlineStyleSheet._update", "VisualProperties._get_css_value",
+           "LegendView._render_items")
 
 PAINT_FIXES_JS = """
 if (window.muIPaintFixes == null) {
@@ -58,10 +66,27 @@ if (window.muIPaintFixes == null) {
       props._get_css_value = function (_name) { return ""; };
       done.push("VisualProperties._get_css_value");
     }
+    const legend = Bokeh.require("models/annotations/legend");
+    const view = legend.LegendView && legend.LegendView.prototype;
+    if (view && typeof view._render_items === "function" && typeof view.render === "function" &&
+        "_should_rerender_items" in view) {
+      const render_items = view._render_items, render = view.render;
+      view.render = function () {
+        this.muIRendering = true;
+        try { return render.call(this); } finally { this.muIRendering = false; }
+      };
+      view._render_items = function () {
+        if (this.muIRendering || this.entries.length == 0 || this._should_rerender_items) {
+          return render_items.call(this);
+        }
+        for (const entry of this.entries) this._toggle_inactive(entry);
+      };
+      done.push("LegendView._render_items");
+    }
   } catch (err) {
     console.warn("muI explorer: BokehJS paint fixes not installed:", err);
   }
-  if (done.length < 2) {
+  if (done.length < 3) {
     console.warn("muI explorer: BokehJS " + Bokeh.version + " lacks a patched function; " +
                  "installed: " + done.join(", "));
   }
