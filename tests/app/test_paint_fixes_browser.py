@@ -1,0 +1,107 @@
+"""The BokehJS paint fixes of :mod:`app.paint_fixes`, checked by what they are for.
+
+Served page, headless Chromium (fixtures in ``conftest.py``). Counts, not timings: style
+recalculations are Chromium's own counter (CDP ``Performance.getMetrics``,
+``RecalcStyleCount``), legend items are the DOM elements the legend view holds.
+"""
+
+from __future__ import annotations
+
+import pytest
+from browser_helpers import wait_status
+
+from app.paint_fixes import PATCHED
+
+pytestmark = pytest.mark.browser
+
+#: Every plot view of the page (through layouts), as a list.
+PLOT_VIEWS_JS = """
+const views = [];
+const walk = (v) => { views.push(v); for (const c of v.children_views()) walk(c); };
+for (const root of Bokeh.index) walk(root);
+const plots = views.filter(v => typeof v._actual_paint === "function" && v.is_displayed);
+"""
+
+#: Repaint every displayed plot with nothing changed; resolve after two animation frames.
+REPAINT_ALL_JS = "async () => {" + PLOT_VIEWS_JS + """
+  for (const pv of plots) pv.request_paint();
+  for (let i = 0; i < 3; i++) await new Promise(r => requestAnimationFrame(r));
+  return plots.length;
+}"""
+
+#: Keep the velocity panel's legend and its first item element in window.muILegend;
+#: return its labels as the page shows them.
+LEGEND_JS = "() => {" + PLOT_VIEWS_JS + """
+  const pv = plots.find(p => p.model.title && p.model.title.text === "Velocity");
+  const lv = [...pv.renderer_views.values()].find(v => v.model.type === "Legend");
+  window.muILegend = {view: lv, first: lv.entries[0].el};
+  return lv.entries.map(e => e.label_el.textContent);
+}"""
+
+#: Move Λ through its model (what a drag does); resolve once the new profile is painted.
+MOVE_LAMBDA_JS = """async (value) => {
+  const doc = Bokeh.documents[0];
+  const slider = [...doc.all_models].find(
+      m => m.css_classes && m.css_classes.includes("lambda-slider"));
+  const source = doc.get_model_by_name("profile");
+  const data = new Promise(r => source.properties.data.change.connect(() => r()));
+  slider.value = value;
+  await data;
+  for (let i = 0; i < 3; i++) await new Promise(r => requestAnimationFrame(r));
+}"""
+
+#: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
+#: adopted sheets) mentions a --bk-* custom property; the matching rule texts.
+BK_CUSTOM_PROPERTIES_JS = """() => {
+  const hits = [];
+  const scan = (sheet) => {
+    let rules;
+    try { rules = sheet.cssRules; } catch (e) { return; }
+    for (const rule of rules) if (rule.cssText.includes("--bk-")) hits.push(rule.cssText);
+  };
+  const walk = (root) => {
+    for (const sheet of root.styleSheets || []) scan(sheet);
+    for (const sheet of root.adoptedStyleSheets || []) scan(sheet);
+    for (const el of root.querySelectorAll("*")) if (el.shadowRoot) walk(el.shadowRoot);
+  };
+  walk(document);
+  return hits;
+}"""
+
+
+def _style_recalcs(cdp) -> float:
+    metrics = cdp.send("Performance.getMetrics")["metrics"]
+    return next(m["value"] for m in metrics if m["name"] == "RecalcStyleCount")
+
+
+def test_paint_fixes_installed_and_doing_their_job(server, page):
+    p = page.page
+    page.open(server.url)
+    assert p.evaluate("() => window.muIPaintFixes") == list(PATCHED)
+    # The second fix answers "no CSS override" for every --bk-* property: none is defined.
+    assert p.evaluate(BK_CUSTOM_PROPERTIES_JS) == []
+
+    # A repaint with nothing changed rewrites no stylesheet: no style recalculation.
+    # (Unpatched BokehJS rewrites each renderer's position style at every paint and
+    # recalculates style dozens of times here.)
+    cdp = p.context.new_cdp_session(p)
+    cdp.send("Performance.enable")
+    p.evaluate(REPAINT_ALL_JS)  # settle
+    before = _style_recalcs(cdp)
+    assert p.evaluate(REPAINT_ALL_JS) >= 6  # four profiles, the maps, the start-up plot
+    assert _style_recalcs(cdp) - before <= 1
+
+    # A Λ move repaints the legend's glyphs but keeps its item elements...
+    labels = p.evaluate(LEGEND_JS)
+    assert labels[0] == "μ(I) law"
+    p.evaluate(MOVE_LAMBDA_JS, 1.4)
+    assert p.evaluate("() => window.muILegend.view.entries[0].el === window.muILegend.first")
+    # ...and a change of its entries still rebuilds it: Poiseuille names its own reference.
+    p.get_by_role("button", name="Poiseuille", exact=True).click()
+    wait_status(p, "plug in the")
+    p.wait_for_timeout(300)
+    shown = p.evaluate("() => window.muILegend.view.entries.map(e => e.label_el.textContent)")
+    items = p.evaluate("""() => window.muILegend.view.model.items
+        .filter(i => i.visible).map(i => i.label.value)""")
+    assert shown == items
+    assert shown != labels
