@@ -27,6 +27,14 @@ until nothing changes for 1.5 s: a server that queues moves (a backlog) keeps
 repainting long after the release. The value finally shown must be the one
 released (checked through the slider's number box).
 
+**Main-thread work.** Around each run of changes, Chromium's own counters of the page's
+renderer main thread (CDP ``Performance.getMetrics``: time in tasks, scripts, style
+recalculation and layout, and how many recalculations and layouts) are read, and reported
+per change. They count work, not waiting, so they vary far less with the shared machine's
+load than the latencies do (the pauses between changes add a little idle-timer work to both
+pages alike). ``benchmarks/browser_trace.py`` breaks that time down by JS function and by
+trace event.
+
 Prints one table (median, p95, ratio of medians to the floor's) and writes the
 figures to ``--json``. The machine is shared: compare the ratios.
 
@@ -162,6 +170,17 @@ INPUT_JS = """(cls) => [...Bokeh.documents[0].all_models]
   .find(m => m.css_classes && m.css_classes.includes(cls)).value"""
 
 
+#: Chromium's main-thread counters (CDP ``Performance.getMetrics``) reported per change:
+#: time in tasks, in scripts, in style recalculation and layout [s, reported in ms], and the
+#: number of style recalculations and layouts.
+METRICS = ("TaskDuration", "ScriptDuration", "RecalcStyleDuration", "LayoutDuration",
+           "RecalcStyleCount", "LayoutCount")
+
+
+def _metrics(cdp) -> dict[str, float]:
+    return {m["name"]: m["value"] for m in cdp.send("Performance.getMetrics")["metrics"]}
+
+
 def _stats(ms: list[float]) -> dict[str, float]:
     s = sorted(ms)
     p95 = s[min(len(s) - 1, int(round(0.95 * (len(s) - 1))))]
@@ -208,6 +227,8 @@ def measure(samples: int = 60, pause_ms: int = 40, rounds: int = 3, drag: bool =
             udd, executable_path=_render.CHROMIUM, headless=True,
             args=list(_render.CHROMIUM_ARGS), viewport={"width": 1600, "height": 1200})
         page = ctx.new_page()
+        cdp = ctx.new_cdp_session(page)
+        cdp.send("Performance.enable")
         loads = []
         for _ in range(3):
             t0 = time.perf_counter()
@@ -218,22 +239,33 @@ def measure(samples: int = 60, pause_ms: int = 40, rounds: int = 3, drag: bool =
         results["load_s_median"] = statistics.median(loads)
         data: dict[str, list[float]] = {}
         paint: dict[str, list[float]] = {}
+        main_thread: dict[str, dict[str, float]] = {}
         per_round = max(5, samples // rounds)
         for _ in range(rounds):
             for label, path, slider, source, values in CASES:
                 _open(page, server.url + path, slider, source)
-                ms = page.evaluate(CHANGES_JS, {"n": per_round + 3, "values": values,
-                                                "pause": pause_ms})[3:]  # drop warm-up
+                page.evaluate(CHANGES_JS, {"n": 3, "values": values, "pause": pause_ms})
+                before = _metrics(cdp)
+                ms = page.evaluate(CHANGES_JS, {"n": per_round, "values": values,
+                                                "pause": pause_ms})
+                after = _metrics(cdp)
                 data.setdefault(label, []).extend(d for d, _ in ms)
                 paint.setdefault(label, []).extend(p for _, p in ms)
+                sums = main_thread.setdefault(label, dict.fromkeys(METRICS, 0.0) | {"n": 0})
+                for k in METRICS:
+                    sums[k] += after[k] - before[k]
+                sums["n"] += len(ms)
         floor_paint = _stats(paint[FLOOR])["median"]
         floor_data = _stats(data[FLOOR])["median"]
         results["sliders"] = {}
         for label, *_ in CASES:
             p, d = _stats(paint[label]), _stats(data[label])
+            sums = main_thread[label]
             results["sliders"][label] = {
                 "paint": p, "data": d, "paint_ratio": p["median"] / floor_paint,
-                "data_ratio": d["median"] / floor_data}
+                "data_ratio": d["median"] / floor_data,
+                "main_thread": {k: sums[k] / sums["n"] * (1e3 if k.endswith("Duration") else 1)
+                                for k in METRICS}}
         if drag:
             results["drag"] = {}
             for label, path, slider, source, _values in (CASES[0], CASES[1]):
@@ -273,6 +305,15 @@ def print_results(r: dict) -> None:
         print(f"{label:24s} {p['median']:9.1f} {p['p95']:7.1f} {v['paint_ratio']:7.2f}   "
               f"{d['median']:8.1f} {d['p95']:7.1f} {v['data_ratio']:7.2f}")
     print("(ms; 'x floor' = median / the bare Panel page's median in this run)")
+    print(f"renderer main thread per change: {'slider':24s} {'tasks':>6s} {'script':>6s} "
+          f"{'style':>6s} {'layout':>6s} {'recalcs':>7s} {'layouts':>7s}")
+    for label, v in r["sliders"].items():
+        m = v["main_thread"]
+        print(f"{'':33s}{label:24s} {m['TaskDuration']:6.1f} {m['ScriptDuration']:6.1f} "
+              f"{m['RecalcStyleDuration']:6.1f} {m['LayoutDuration']:6.1f} "
+              f"{m['RecalcStyleCount']:7.1f} {m['LayoutCount']:7.1f}")
+    print("(ms of Chromium's renderer main thread per change, pauses included; CDP "
+          "Performance.getMetrics)")
     for label, d in r.get("drag", {}).items():
         rate = d["sent"] / d["seconds"]
         ok = "" if "final_shown_ok" not in d else \
