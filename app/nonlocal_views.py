@@ -32,6 +32,7 @@ from bokeh.plotting import figure
 import muI_core as core
 from app.extra_views import BetaView, FlowRuleView
 from app.plots import COLORS, MARK_STYLES, TOOLS, U_STAR, Y_STAR
+from app.updates import set_changed
 
 __all__ = ["LOG_FLOOR", "NONLOCAL_COLOR", "NonlocalProfiles", "NonlocalBetaView",
            "NonlocalFlowRuleView", "clipped"]
@@ -204,6 +205,7 @@ class NonlocalBetaView(BetaView):
         self.fig_threshold = figure(
             title="Flow threshold β_c(Λ): nonlocal vs local", x_axis_type="log",
             x_axis_label="Λ = H/d", y_axis_label="β_c", x_range=Range1d(*Lambda_range),
+            y_range=Range1d(self.beta[0], self.beta[-1], name="beta_threshold_range"),
             height=self.fig_umax.height, sizing_mode="stretch_width", min_width=300,
             tools=TOOLS)
         self.threshold = ColumnDataSource(data={"Lambda": [], "beta_c": []},
@@ -228,6 +230,22 @@ class NonlocalBetaView(BetaView):
         self.fig_threshold.legend.label_text_font_size = "9pt"
         self.figures = [*self.figures, self.fig_threshold]
 
+    def _set_threshold_range(self, beta: float, local: float, curve: bool) -> None:
+        """β axis of the threshold figure: the β slider's range, widened to the lines and β.
+
+        Set here rather than by a Bokeh DataRange1d, which BokehJS refits during the paint
+        that follows each move of the point and then paints the figure again; this range
+        only changes when β leaves it or the curves change.
+        """
+        values = [self.beta[0], self.beta[-1], local, beta]
+        if curve:
+            beta_c = np.asarray(self.threshold.data["beta_c"], dtype=float)
+            values += list(beta_c[np.isfinite(beta_c)])
+        lo, hi = min(values), max(values)
+        pad = 0.05 * (hi - lo)
+        set_changed(self.fig_threshold.y_range, start=lo - pad, end=hi + pad,
+                    reset_start=lo - pad, reset_end=hi + pad)
+
     def refresh_threshold(self, A: float, form: str, rheology: core.Rheology) -> None:
         """Recompute β_c(Λ) over the Λ grid (no-op when A, the form and μs stay)."""
         key = (A, form, rheology.mu_s)
@@ -250,9 +268,11 @@ class NonlocalBetaView(BetaView):
         self.threshold_line.visible = self.threshold_label.visible = shown
         for span in self.threshold_spans:
             span.visible = shown
+        if shown:
+            self.refresh_threshold(params["A"], params["form"], rheology)
+        self._set_threshold_range(params["beta"], local[0], shown)
         if not shown:
             return
-        self.refresh_threshold(params["A"], params["form"], rheology)
         for span in self.threshold_spans:
             span.location = nr.flow_threshold
         self.threshold_label.x = nr.flow_threshold
