@@ -38,16 +38,31 @@ LEGEND_JS = "() => {" + PLOT_VIEWS_JS + """
   return lv.entries.map(e => e.label_el.textContent);
 }"""
 
-#: Move Λ through its model (what a drag does); resolve once the new profile is painted.
-MOVE_LAMBDA_JS = """async (value) => {
+#: Move a slider (CSS class) through its model, as a drag does; resolve once the new
+#: profile is painted.
+MOVE_JS = """async ([slider_class, value]) => {
   const doc = Bokeh.documents[0];
   const slider = [...doc.all_models].find(
-      m => m.css_classes && m.css_classes.includes("lambda-slider"));
+      m => m.css_classes && m.css_classes.includes(slider_class));
   const source = doc.get_model_by_name("profile");
   const data = new Promise(r => source.properties.data.change.connect(() => r()));
   slider.value = value;
   await data;
   for (let i = 0; i < 3; i++) await new Promise(r => requestAnimationFrame(r));
+}"""
+
+#: Count the paints of every displayed plot, by title, from now on (window.muIPaints).
+COUNT_PAINTS_JS = "() => {" + PLOT_VIEWS_JS + """
+  window.muIPaints = {};
+  for (const pv of plots) {
+    const title = pv.model.title.text;
+    window.muIPaints[title] = 0;
+    if (pv.muICounted) continue;  // counting already (an earlier call)
+    const paint = pv._actual_paint.bind(pv);
+    pv._actual_paint = () => { window.muIPaints[title] = (window.muIPaints[title] || 0) + 1;
+                               paint(); };
+    pv.muICounted = true;
+  }
 }"""
 
 #: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
@@ -94,8 +109,9 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     # A Λ move repaints the legend's glyphs but keeps its item elements...
     labels = p.evaluate(LEGEND_JS)
     assert labels[0] == "μ(I) law"
-    p.evaluate(MOVE_LAMBDA_JS, 1.4)
+    p.evaluate(MOVE_JS, ["lambda-slider", 1.4])
     assert p.evaluate("() => window.muILegend.view.entries[0].el === window.muILegend.first")
+    _each_plot_painted_once_per_move(p, "lambda-slider", [1.3, 1.1, 1.5, 1.2])
     # ...and a change of its entries still rebuilds it: Poiseuille names its own reference.
     p.get_by_role("button", name="Poiseuille", exact=True).click()
     wait_status(p, "plug in the")
@@ -105,3 +121,18 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
         .filter(i => i.visible).map(i => i.label.value)""")
     assert shown == items
     assert shown != labels
+    _each_plot_painted_once_per_move(p, "beta-slider", [0.95, 0.9, 1.1, 1.0])
+
+
+def _each_plot_painted_once_per_move(p, slider: str, values: list[float]) -> None:
+    """No plot paints twice per move (a DataRange1d refitted after new data did: app.plots).
+
+    The first of ``values`` is a warm-up move; each must differ from the one before.
+    """
+    p.evaluate(MOVE_JS, [slider, values[0]])  # newly shown views have settled after it
+    p.evaluate(COUNT_PAINTS_JS)
+    for value in values[1:]:
+        p.evaluate(MOVE_JS, [slider, value])
+    paints = p.evaluate("() => window.muIPaints")
+    assert paints["Velocity"] == len(values) - 1, paints
+    assert max(paints.values()) == len(values) - 1, paints
