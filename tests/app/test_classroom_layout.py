@@ -11,27 +11,18 @@ import math
 
 import numpy as np
 import pytest
-from bokeh.document import Document
 
 import muI_core as core
-from app.explorer import Explorer
-from app.presentation import MIN_PLOT_TEXT_PX, font_px
+from app.presentation import CONTROL_STYLESHEET, MIN_PLOT_TEXT_PX, font_px
 from app.solution import PROFILE_POINTS
 
 
-@pytest.fixture(scope="module")
-def page_object():
-    e = Explorer()
-    e.__panel__().get_root(Document())
-    return e
-
-
 @pytest.fixture
-def explorer(page_object):
-    page_object.state.configuration = "plane_shear"
-    page_object.state.reset()
-    page_object.presentation.present = False
-    return page_object
+def explorer(page_explorer):
+    page_explorer.state.configuration = "plane_shear"
+    page_explorer.state.reset()
+    page_explorer.presentation.present = False
+    return page_explorer
 
 
 def _font_sizes(explorer) -> dict:
@@ -52,6 +43,14 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     before = _font_sizes(explorer)
     widths = {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()}
     heights = [f.height for f in explorer._figures()]
+    lesson, presentation = explorer.lessons, explorer.presentation
+    # The buttons a presenter clicks carry the rule whose custom properties the mode sets
+    # (its effect, >= 18 px text and taller, is measured in the browser test).
+    buttons = [lesson.prev_button, lesson.next_button, lesson.answer_button, presentation.button,
+               presentation.controls_toggle]
+    assert all(CONTROL_STYLESHEET in b.stylesheets for b in buttons)
+    assert [presentation.__panel__(), lesson.controls] == presentation.control_layouts
+    assert not any(layout.styles for layout in presentation.control_layouts)
     assert min(font_px(v) for v in before.values()) < MIN_PLOT_TEXT_PX  # else nothing to test
     explorer.presentation.present = True
     during = _font_sizes(explorer)
@@ -63,6 +62,9 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert all(font_px(p.styles["font-size"]) >= 20 for p in explorer.presentation.texts)
     assert all(r.glyph.line_width > widths[r.id] for r in explorer.profiles.lines.values())
     assert all(f.height > h for f, h in zip(explorer._figures(), heights, strict=True))
+    for layout in presentation.control_layouts:
+        assert font_px(layout.styles["--present-control-font-size"]) >= MIN_PLOT_TEXT_PX
+        assert font_px(layout.styles["--present-control-height"]) >= 40
     # The controls stay reachable.
     explorer.presentation.controls_toggle.value = True
     assert explorer.sidebar.visible is True
@@ -70,6 +72,8 @@ def test_presentation_mode_enlarges_every_plot_text_and_restores_it(explorer):
     assert _font_sizes(explorer) == before
     assert {r.id: r.glyph.line_width for r in explorer.profiles.lines.values()} == widths
     assert [f.height for f in explorer._figures()] == heights
+    # unset again (None: BokehJS removes the property from the element)
+    assert not any(any(layout.styles.values()) for layout in presentation.control_layouts)
     assert explorer.sidebar.visible is True and explorer.presentation.show_controls is False
     assert explorer.status.styles["font-size"] == "14px"
 
