@@ -241,7 +241,8 @@ def _full_law_constants(kappa: float):
     b = math.sqrt(b2)
     values = (kappa, b, 2.0 * b / (b + 1.0), 4.0 / (3.0 * kappa * b2), 2.0 / (3.0 * kappa * b2),
               2.0 / (kappa * b2 * b), 2.0 / (kappa * b2 * b2))
-    return tuple(_operand(c) for c in values) + (1.0 / (b2 * b2 * b),)
+    # then the scale of log1pmx, and 1/kappa (the linear law's H from kappa rho)
+    return tuple(_operand(c) for c in values) + (1.0 / (b2 * b2 * b), _operand(1.0 / kappa))
 
 
 _FOUR_THIRDS, _TWO_THIRDS = _operand(4.0 / 3.0), _operand(2.0 / 3.0)
@@ -266,18 +267,39 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
         w2 = t + _ONE
         w = np.sqrt(w2)
         q = rho / (w + _ONE)  # (w - 1) / kappa; no overflow for huge rho
-        q *= q
-        q *= w * _FOUR_THIRDS + _TWO_THIRDS
-        q /= w2
-        q /= w
-        return q
-    kappa_0d, b, z_factor, f1, f0, c_small, c_large, c_log = _full_law_constants(kappa)
-    wm1 = rho * kappa_0d
-    w2 = wm1 + _ONE
+        return _linear_from_q(q, w2, w)
+    kappa_0d = _full_law_constants(kappa)[0]
+    return antiderivative_of_kappa_rho(rho * kappa_0d, rho_c * kappa_0d, kappa, law,
+                                       increasing)[0]
+
+
+def _linear_from_q(q, w2, w):
+    """The linear law's H = 2 q^2 (2w+1) / (3 w^3) from q = rho / (w + 1), in place on q."""
+    q *= q
+    q *= w * _FOUR_THIRDS + _TWO_THIRDS
+    q /= w2
+    q /= w
+    return q
+
+
+def antiderivative_of_kappa_rho(kappa_rho, kappa_rho_c, kappa, law, increasing=False):
+    """(H, w) for ndarrays kappa rho and kappa (1 - rho), w = sqrt(1 + kappa rho).
+
+    The form of :func:`_antiderivative_array` for a caller that builds kappa rho directly (two
+    numpy calls fewer) and reuses w (for instance sqrt(P*) = sqrt(k1/mu_s)/w in plane shear).
+    ``kappa_rho_c`` is not used by the linear law (None there). The inputs are not modified.
+    """
+    if law == "linear":
+        w2 = kappa_rho + _ONE
+        w = np.sqrt(w2)
+        q = kappa_rho / (w + _ONE)  # w - 1; no overflow for huge rho
+        q *= _full_law_constants(kappa)[-1]  # rho / (w + 1)
+        return _linear_from_q(q, w2, w), w
+    _, b, z_factor, f1, f0, c_small, c_large, c_log, _ = _full_law_constants(kappa)
+    w2 = kappa_rho + _ONE
     w = np.sqrt(w2)
-    wm1 /= w + _ONE  # w - 1 without cancellation
-    bmw = rho_c * kappa_0d
-    bmw /= w + b  # b - w, from 1 - rho
+    wm1 = kappa_rho / (w + _ONE)  # w - 1 without cancellation
+    bmw = kappa_rho_c / (w + b)  # b - w, from 1 - rho
     z = wm1 * z_factor
     z /= bmw
     H = w * f1  # F
@@ -317,7 +339,7 @@ def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
             H_p += lg
         if part is not None and not isinstance(part, slice):  # a mask gave copies
             H[part] = H_p
-    return H
+    return H, w
 
 
 #: Closed-form differences H(b) - H(a) are used when they lose at most a factor

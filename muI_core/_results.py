@@ -81,7 +81,7 @@ class FlowResult:
 
     def __post_init__(self) -> None:
         for array in self._profile_arrays(self):
-            array.setflags(write=False)
+            array.setflags(False)  # write=False; positional: keyword parsing costs ~0.15 us
 
     def __repr__(self) -> str:
         def show(value):

@@ -350,17 +350,19 @@ def _step_state(step, rho_b, rho_t, rho_t_c, d_rho_b, el, x_b, kappa, law):
     return rho_b_new, (el + x_b * kappa * rho_b_new) / kappa, rho_t_c
 
 
-def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, rheology):
-    """u*(y*) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
+def _full_gap_velocity(y, x, kappa_rho, kappa_rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el,
+                       rheology):
+    """(u*(y*), w) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
 
-    ``x`` is P*(y*), ``rho`` and ``rho_c`` the reduced friction and its complement (``rho_c``
-    None for the linear law). The difference H(rho) - H(rho_b) is used where it loses less
-    than a factor 1/WIDE of precision; H increases with y*, so the other entries are the first
-    ones, whose mean of h over [rho_b, rho] is integrated by :func:`_kernels.mean_integrand`.
+    ``x`` is P*(y*), ``kappa_rho`` and ``kappa_rho_c`` kappa times the reduced friction and its
+    complement (``kappa_rho_c`` None for the linear law), w = sqrt(1 + kappa rho). The
+    difference H(rho) - H(rho_b) is used where it loses less than a factor 1/WIDE of precision;
+    H increases with y*, so the other entries are the first ones, whose mean of h over
+    [rho_b, rho] is integrated by :func:`_kernels.mean_integrand`.
     """
     kappa, I0, law = rheology.kappa, rheology.I0, rheology.law
     x_b = 1.0 + el
-    H = K.antiderivative(rho, rho_c, kappa, law, K.ArrayMath, increasing=True)
+    H, w = K.antiderivative_of_kappa_rho(kappa_rho, kappa_rho_c, kappa, law, increasing=True)
     H_b = H.item(0)  # rho[0] = rho_b (rho_c[0] = rho_b_c to rounding)
     scale = I0 * kappa * w_t2 * math.sqrt(w_t2) * Lambda / el / alpha if el > 0.0 else math.inf
     n = y.size
@@ -378,15 +380,16 @@ def _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el
     if first_wide > 1:  # more than y* = 0 alone
         rho_b_c = (rho_t_c * kappa + (1.0 + kappa) * el) / (kappa * x_b) if law == "full" else 1.0
         narrow = slice(0, first_wide)
-        b_c = rho_c[narrow] if law == "full" else np.ones(first_wide)
-        mean_h = K.mean_integrand(rho_b, rho_b_c, rho[narrow], b_c, kappa, law, K.ArrayMath)
+        rho = kappa_rho[narrow] / kappa
+        b_c = kappa_rho_c[narrow] / kappa if law == "full" else np.ones(first_wide)
+        mean_h = K.mean_integrand(rho_b, rho_b_c, rho, b_c, kappa, law, K.ArrayMath)
         mean_h *= y[narrow]
         mean_h *= I0 * w_t2 * w_t2 * math.sqrt(w_t2) * Lambda
         mean_h /= x[narrow]  # then / alpha (which may be tiny) last, as Eq. 13 is written
         mean_h /= alpha * x_b
         u[narrow] = mean_h
     u[0] = 0.0
-    return u
+    return u, w
 
 
 def _localized_grid(n, y_c):
@@ -534,6 +537,9 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         I_arr[layer] *= I0
         k1 = mu_s * x_c
         regime = "localized"
+        gamma_dot = np.sqrt(pressure)
+        gamma_dot *= I_arr
+        root_scale = 1.0
     else:
         rho_b, rho_t, rho_t_c = _full_gap_state(Lambda, alpha, epsilon, r)
         y_c = 0.0
@@ -542,31 +548,34 @@ def plane_shear(Lambda, alpha, epsilon, rheology: Rheology = GLASS_BEADS, n: int
         x = oms * el
         x += K.ONE
         w_t2 = 1.0 + kappa * rho_t
-        rho = y * ((w_t2 / kappa) * el / (1.0 + el))
-        rho /= x
-        rho += rho_b
+        # kappa rho and kappa (1 - rho) directly: the form the kernel of H takes
+        kappa_rho = y * (w_t2 * el / (1.0 + el))
+        kappa_rho /= x
+        kappa_rho += kappa * rho_b
         if law == "full":
-            rho_c = oms * ((1.0 + kappa) * el / kappa)
-            rho_c += rho_t_c
-            rho_c /= x
-            I_arr = rho / rho_c
+            kappa_rho_c = oms * ((1.0 + kappa) * el)
+            kappa_rho_c += kappa * rho_t_c
+            kappa_rho_c /= x
+            I_arr = kappa_rho / kappa_rho_c
             I_arr *= I0
         else:  # 1 - rho plays no part in the linear law
-            rho_c = None
-            I_arr = rho * I0
-        u = _full_gap_velocity(y, x, rho, rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el, r)
+            kappa_rho_c = None
+            I_arr = kappa_rho * (I0 / kappa)
+        u, w = _full_gap_velocity(y, x, kappa_rho, kappa_rho_c, rho_b, rho_t_c, w_t2, Lambda,
+                                  alpha, el, r)
         pressure = x
         depth = oms * Lambda
         k1 = mu_s * w_t2
         regime = "full"
+        # sqrt(P*) = sqrt(k1 / mu_s) / w, as mu = k1 / P* = mu_s w**2 (one numpy call fewer)
+        gamma_dot = I_arr / w
+        root_scale = math.sqrt(w_t2)
 
-    gamma_dot = np.sqrt(pressure)
-    gamma_dot *= I_arr
-    rate = Lambda / alpha
+    rate = Lambda / alpha * root_scale
     if 1e-300 < rate < 1e300:
         gamma_dot *= rate
     else:  # Lambda / alpha alone would overflow or lose digits: as the equation is written
-        gamma_dot *= Lambda
+        gamma_dot *= Lambda * root_scale
         gamma_dot /= alpha
     mu = k1 / pressure
     phi = I_arr * -r.zeta
