@@ -305,8 +305,13 @@ def antiderivative_of_kappa_rho(kappa_rho, kappa_rho_c, kappa, law, increasing=F
     H = w * f1  # F
     H += f0
     H /= w2
-    if increasing:
-        n_small = int(z.searchsorted(_Z_SWITCH))
+    if increasing:  # the ends first: most profiles lie on one side of the switch
+        if z.item(-1) < _Z_SWITCH:
+            n_small = z.size
+        elif z.item(0) >= _Z_SWITCH:
+            n_small = 0
+        else:
+            n_small = int(z.searchsorted(_Z_SWITCH))
         small = None
     else:
         small = z < _Z_SWITCH_ARRAY
