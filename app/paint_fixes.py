@@ -45,7 +45,7 @@ __all__ = ["PAINT_FIXES_JS", "PATCHED", "install"]
 
 #: What the script patches, in the order it reports them in ``window.muIPaintFixes``.
 PATCHED = ("InlineStyleSheet._update", "VisualProperties._get_css_value",
-           "LegendView._render_items")
+           "LegendView._render_items", "PlotView.base_font_size")
 
 PAINT_FIXES_JS = """
 if (window.muIPaintFixes == null) {
@@ -83,10 +83,36 @@ if (window.muIPaintFixes == null) {
       };
       done.push("LegendView._render_items");
     }
+    const canvas = Bokeh.require("models/plots/plot_canvas");
+    const plot = canvas.PlotView && canvas.PlotView.prototype;
+    const font = plot && Object.getOwnPropertyDescriptor(plot, "base_font_size");
+    if (font && typeof font.get === "function" && typeof plot.repaint === "function" &&
+        typeof plot.paint === "function" && typeof plot.compute_layout === "function") {
+      const read = font.get;
+      Object.defineProperty(plot, "base_font_size", {
+        configurable: true,
+        get() {
+          if (!this.muIPainting) return read.call(this);
+          if (!("muIFontSize" in this)) this.muIFontSize = read.call(this);
+          return this.muIFontSize;
+        },
+      });
+      for (const name of ["repaint", "paint", "compute_layout"]) {
+        const method = plot[name];
+        plot[name] = function (...args) {
+          const outer = !this.muIPainting;
+          if (outer) { this.muIPainting = true; delete this.muIFontSize; }
+          try { return method.apply(this, args); } finally {
+            if (outer) { this.muIPainting = false; delete this.muIFontSize; }
+          }
+        };
+      }
+      done.push("PlotView.base_font_size");
+    }
   } catch (err) {
     console.warn("muI explorer: BokehJS paint fixes not installed:", err);
   }
-  if (done.length < 3) {
+  if (done.length < 4) {
     console.warn("muI explorer: BokehJS " + Bokeh.version + " lacks a patched function; " +
                  "installed: " + done.join(", "));
   }

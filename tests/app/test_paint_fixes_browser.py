@@ -65,6 +65,20 @@ COUNT_PAINTS_JS = "() => {" + PLOT_VIEWS_JS + """
   }
 }"""
 
+#: Count, from now on, the computed-style reads of the displayed plots' own elements
+#: (window.muIFontReads): what PlotView.base_font_size reads.
+COUNT_FONT_READS_JS = "() => {" + PLOT_VIEWS_JS + """
+  window.muIPlotEls = new Set(plots.map(pv => pv.el));
+  window.muIFontReads = 0;
+  if (window.muIComputedStyle == null) {
+    const read = window.muIComputedStyle = window.getComputedStyle;
+    window.getComputedStyle = function (el, ...rest) {
+      if (window.muIPlotEls.has(el)) window.muIFontReads += 1;
+      return read.call(this, el, ...rest);
+    };
+  }
+}"""
+
 #: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
 #: adopted sheets) mentions a --bk-* custom property; the matching rule texts.
 BK_CUSTOM_PROPERTIES_JS = """() => {
@@ -112,6 +126,15 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     p.evaluate(MOVE_JS, ["lambda-slider", 1.4])
     assert p.evaluate("() => window.muILegend.view.entries[0].el === window.muILegend.first")
     _each_plot_painted_once_per_move(p, "lambda-slider", [1.3, 1.1, 1.5, 1.2])
+    # A plot's paint reads its font size (computed style) once, not once per title, axis
+    # label and tick labels, and again for their extents (unpatched: ~8 per paint).
+    p.evaluate(COUNT_PAINTS_JS)
+    p.evaluate(COUNT_FONT_READS_JS)
+    for value in (1.4, 1.0):
+        p.evaluate(MOVE_JS, ["lambda-slider", value])
+    paints = sum(p.evaluate("() => window.muIPaints").values())
+    assert paints >= 12  # six plots, two moves
+    assert 0 < p.evaluate("() => window.muIFontReads") <= paints
     # ...and a change of its entries still rebuilds it: Poiseuille names its own reference.
     p.get_by_role("button", name="Poiseuille", exact=True).click()
     wait_status(p, "plug in the")
