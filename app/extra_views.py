@@ -38,7 +38,7 @@ from bokeh.palettes import Cividis256
 from bokeh.plotting import figure
 
 import muI_core as core
-from app.plots import COLORS, TOOLS
+from app.plots import COLORS, MOVING_MARK, TOOLS
 
 __all__ = ["RegimeMap", "BetaView", "FlowRuleView"]
 
@@ -150,11 +150,13 @@ class RegimeMap:
                                 line_dash="dashed", line_width=1.5,
                                 legend_label=f"{FIT_A:g} √(α/ε) (Eq. 22)")
         self.fig_map.multi_line("xs", "ys", source=self.boundary_source, color=COLORS["flag"],
-                                line_width=3.5, legend_label="Λ_critical = Λ: full | localised")
+                                line_width=3.5, legend_label="Λ_critical = Λ: full | localised",
+                                level=MOVING_MARK)
         for fig in (self.fig_map, self.fig_err):
             pt = fig.scatter("alpha", "epsilon", source=self.point_source, size=13,
                              marker="circle_cross", fill_color=COLORS["flag"],
-                             line_color="white", line_width=2, legend_label="current (α, ε)")
+                             line_color="white", line_width=2, legend_label="current (α, ε)",
+                             level=MOVING_MARK)
             fig.add_tools(HoverTool(renderers=[pt], tooltips=[
                 ("α", "@alpha{0.0000}"), ("ε", "@epsilon{0.00000}"), ("Λ_critical", "@Lc")]))
             fig.legend.location = "top_left"
@@ -312,7 +314,8 @@ class BetaView:
         for fig in (self.fig_umax, self.fig_plug):
             w = BoxAnnotation(left=0.87, right=1.13, fill_color=COLORS["green"], fill_alpha=0.12,
                               line_alpha=0)
-            s = Span(location=1.0, dimension="height", line_color=COLORS["flag"], line_width=2.5)
+            s = Span(location=1.0, dimension="height", line_color=COLORS["flag"], line_width=2.5,
+                     level=MOVING_MARK)
             fig.add_layout(w)
             fig.add_layout(s)
             self.windows.append(w)

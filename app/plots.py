@@ -34,8 +34,8 @@ from bokeh.plotting import figure
 import muI_core as core
 from app.updates import set_changed, set_columns
 
-__all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "intervals", "si_axes", "Y_STAR",
-           "U_STAR"]
+__all__ = ["ProfileFigures", "COLORS", "MARK_STYLES", "MOVING_MARK", "intervals", "si_axes",
+           "Y_STAR", "U_STAR"]
 
 #: Okabe-Ito colours by role.
 COLORS = {
@@ -51,6 +51,12 @@ STATIC_FILL = "#999999"
 PLUG_FILL = Colorblind8[4]
 
 TOOLS = "pan,wheel_zoom,box_zoom,reset,save"
+
+#: Render level of a mark that follows a slider over otherwise unchanged content (the
+#: regime map's Λ_critical = Λ line and current point, the β lines, the start-up panel's
+#: current mark): BokehJS draws the "overlay" level on a canvas of its own, so moving such a
+#: mark repaints that canvas only, not the plot's image, curves, axes and labels.
+MOVING_MARK = "overlay"
 
 #: How each region of ``result.regions()`` is drawn, by mark name: the fill of its strips,
 #: whether its ends are yield surfaces (drawn as lines) and its legend entry ('' for none,

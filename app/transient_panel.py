@@ -46,7 +46,7 @@ from panel.io.state import set_curdoc
 import muI_core as core
 from app import markup
 from app.page_layout import figure_grid
-from app.plots import COLORS, TOOLS
+from app.plots import COLORS, MOVING_MARK, TOOLS
 from app.solution import error_text
 from app.updates import set_changed
 from app.views import VIEWS
@@ -166,8 +166,10 @@ class _SweepPlot:
         self.x_type = "log" if q.scale == "log" else "linear"
         self.source = ColumnDataSource(data={"x": [], "t": []}, name=tag)
         self.point = ColumnDataSource(data={"x": [], "t": []}, name=f"{tag}_point")
+        # The marks that follow a move are overlays (app.plots.MOVING_MARK): moving them
+        # repaints only the plot's overlay canvas, not the curve, axes and labels.
         self.marker = Span(location=q.default, dimension="height", line_color=COLORS["ref"],
-                           line_dash="dashed", name=f"{tag}_current")
+                           line_dash="dashed", name=f"{tag}_current", level=MOVING_MARK)
         fig = figure(height=230, sizing_mode="stretch_width", tools=TOOLS,
                      x_axis_type=self.x_type, y_axis_type="log",
                      x_range=Range1d(*q.softbounds), y_range=Range1d(0.1, 10.0),
@@ -176,7 +178,7 @@ class _SweepPlot:
         fig.line("x", "t", source=self.source, color=COLORS["main"], line_width=2)
         fig.scatter("x", "t", source=self.source, color=COLORS["main"], size=5)
         fig.scatter("x", "t", source=self.point, color=COLORS["flag"], size=10,
-                    legend_label="current")
+                    legend_label="current", level=MOVING_MARK)
         fig.add_layout(self.marker)
         fig.legend.location = "top_left"
         fig.legend.background_fill_alpha = 0.7

@@ -79,6 +79,23 @@ COUNT_FONT_READS_JS = "() => {" + PLOT_VIEWS_JS + """
   }
 }"""
 
+#: Count, from now on, the repaints of each displayed plot's primary canvas (its image,
+#: glyphs, axes and labels; the "overlay" level has a canvas of its own), by title.
+COUNT_PRIMARY_JS = "() => {" + PLOT_VIEWS_JS + """
+  window.muIPrimary = {};
+  for (const pv of plots) {
+    const title = pv.model.title.text;
+    window.muIPrimary[title] = 0;
+    if (pv.muIPrimaryCounted) continue;
+    const paint = pv._paint_primary.bind(pv);
+    pv._paint_primary = (...args) => {
+      window.muIPrimary[title] = (window.muIPrimary[title] || 0) + 1;
+      return paint(...args);
+    };
+    pv.muIPrimaryCounted = true;
+  }
+}"""
+
 #: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
 #: adopted sheets) mentions a --bk-* custom property; the matching rule texts.
 BK_CUSTOM_PROPERTIES_JS = """() => {
@@ -135,6 +152,16 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     paints = sum(p.evaluate("() => window.muIPaints").values())
     assert paints >= 12  # six plots, two moves
     assert 0 < p.evaluate("() => window.muIFontReads") <= paints
+    # Plots whose only change on a Λ move is a mark (app.plots.MOVING_MARK) repaint their
+    # overlay canvas only: the regime map's image and the start-up curve are not redrawn.
+    p.evaluate(COUNT_PRIMARY_JS)
+    for value in (1.3, 1.1):
+        p.evaluate(MOVE_JS, ["lambda-slider", value])
+    primary = p.evaluate("() => window.muIPrimary")
+    assert primary["Velocity"] == primary["Inertial number"] == 2, primary
+    marks_only = [t for t in primary if t.startswith(("Λ_critical", "Start-up"))]
+    assert len(marks_only) == 2, primary
+    assert all(primary[t] == 0 for t in marks_only), primary
     # ...and a change of its entries still rebuilds it: Poiseuille names its own reference.
     p.get_by_role("button", name="Poiseuille", exact=True).click()
     wait_status(p, "plug in the")
@@ -145,6 +172,13 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     assert shown == items
     assert shown != labels
     _each_plot_painted_once_per_move(p, "beta-slider", [0.95, 0.9, 1.1, 1.0])
+    # The β figures' curves depend on Λ only: a β move repaints their β line (an overlay).
+    p.evaluate(COUNT_PRIMARY_JS)
+    p.evaluate(MOVE_JS, ["beta-slider", 0.92])
+    primary = p.evaluate("() => window.muIPrimary")
+    beta_figures = [t for t in primary if t.startswith(("Maximum velocity", "Plug half-width"))]
+    assert len(beta_figures) == 2 and primary["Velocity"] == 1, primary
+    assert all(primary[t] == 0 for t in beta_figures), primary
 
 
 def _each_plot_painted_once_per_move(p, slider: str, values: list[float]) -> None:
