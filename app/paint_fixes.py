@@ -1,4 +1,4 @@
-"""Three BokehJS 3.9 behaviours that made each plot repaint cost several style recalculations.
+"""Four BokehJS 3.9 behaviours that made each plot repaint cost style recalculations.
 
 Found with a Chrome trace of Λ moves (``benchmarks/browser_trace.py``): one move repaints
 six plots, and before these fixes the paints spent most of their time in forced style
@@ -28,13 +28,20 @@ The fixes, installed once per page by :func:`install` (a ``CustomJS`` run at Bok
 * a legend rebuilds its items only when its entries change, compared the way the legend's
   own paint compares them (``_should_rerender_items``: same items, same labels), else it only
   refreshes their muted / hidden state; a change of the legend model itself still
-  re-renders it whole.
+  re-renders it whole;
+* a plot's font size is read once per paint: ``PlotView.base_font_size`` reads
+  ``getComputedStyle(plot).fontSize`` for each text it draws or measures (title, axis
+  labels, tick labels, for their extents and their paint: ~8 reads per paint, ~7 ms of JS
+  per Λ move); within one ``repaint`` / ``paint`` / ``compute_layout`` call the value is
+  read once and kept, then dropped (a paint changes no font size; presentation mode's
+  bigger text is read by the next paint).
 
-All three patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``; the
+All four patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``; the
 script checks that each patched function exists (it leaves a missing one alone and says so
 in the console) and lists what it patched in ``window.muIPaintFixes``.
 ``tests/app/test_paint_fixes_browser.py`` checks that they are installed and what they are
-for: a repaint with nothing changed recalculates no style, a slider move rebuilds no legend.
+for: a repaint with nothing changed recalculates no style, a slider move rebuilds no legend,
+a plot's paint reads its computed style at most once.
 """
 
 from __future__ import annotations

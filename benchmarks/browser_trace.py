@@ -8,7 +8,8 @@ Chromium, records a Chrome trace and a V8 CPU profile over ``--changes`` changes
 * the renderer main thread's trace events by total time (``FireAnimationFrame`` is
   BokehJS painting plots, ``UpdateLayoutTree`` style recalculation, ``Layout``, ``Commit``
   handing the frame to the compositor, ``RunMicrotasks`` the tail of a websocket message);
-* JS self time by function (BokehJS is minified: the names are its methods');
+* JS self time by function (BokehJS is minified: the names are its methods'), and time
+  inclusive of callees (which paint, e.g. an axis's tick labels, holds the time);
 * the plots repainted per change, by title (a plot painted twice per change is a wasted
   paint: e.g. a ``DataRange1d`` refitted during the paint that follows new data).
 
@@ -93,6 +94,26 @@ def _main_thread_events(trace: dict) -> list[dict]:
     return [e for e in events if (e["pid"], e["tid"]) in main and e.get("ph") == "X"]
 
 
+def _inclusive_ms(prof: dict) -> collections.Counter:
+    """Per function (name:line:column, minified BokehJS has few names), the profile's time
+    in it or its callees [ms], each sample counted once per function on its stack."""
+    nodes = {nd["id"]: nd for nd in prof["nodes"]}
+    parent = {c: nd["id"] for nd in prof["nodes"] for c in nd.get("children", [])}
+    out = collections.Counter()
+    for sample, dt in zip(prof["samples"], prof["timeDeltas"], strict=True):
+        seen, node = set(), sample
+        while node is not None:
+            frame = nodes[node]["callFrame"]
+            key = f"{frame['functionName'] or '(anonymous)'}:{frame['lineNumber']}:" \
+                  f"{frame['columnNumber']}"
+            if key not in seen and frame["functionName"] not in ("(root)", "(program)",
+                                                                  "(idle)"):
+                seen.add(key)
+                out[key] += dt / 1e3
+            node = parent.get(node)
+    return out
+
+
 def summarise(rec: dict, top: int = 25) -> str:
     """The per-change tables of a :func:`record` result, as text."""
     n = rec["changes"]
@@ -116,6 +137,8 @@ def summarise(rec: dict, top: int = 25) -> str:
         self_ms.pop(idle, None)
     lines.append("JS self time [ms per change]:")
     lines += [f"  {v / n:8.2f}  {k}" for k, v in self_ms.most_common(top)]
+    lines.append("JS time inclusive of callees [ms per change] (function:line:column):")
+    lines += [f"  {v / n:8.2f}  {k}" for k, v in _inclusive_ms(prof).most_common(top)]
     lines.append("paints per change, by plot:")
     lines += [f"  {c / n:5.2f}  {t}" for t, c in sorted(rec["paints"].items(),
                                                          key=lambda kv: -kv[1])]
