@@ -40,7 +40,8 @@ two first-order terms cancel for small :math:`\rho`; the equivalent form
         \mathrm{log1pmx}(z)\Bigr],\qquad z = \frac{2b(w-1)}{(b-w)(b+1)},
 
 has only positive rational terms and a small negative :math:`\log(1+z)-z`, so
-it is used for :math:`z<0.1` and the first one above. For the linear law
+it is used for :math:`z<0.165` (where a 7-term series gives log1pmx to rounding) and the
+first one above. For the linear law
 :math:`H = 2\rho^2(2w+1)/(3w^3(w+1)^2)` exactly, with no cancellation at all.
 
 :math:`1-\rho` is always carried separately (argument ``rho_c``) because near
@@ -69,23 +70,33 @@ GL_WEIGHTS = 0.5 * _WEIGHTS  # sum to 1: the rule gives the mean value
 _GL_PAIRS = tuple(zip(GL_NODES.tolist(), GL_WEIGHTS.tolist(), strict=True))
 
 # log(1+z) - z = -z**2/(2+z) + 2*(atanh(t) - t) with t = z/(2+z); the bracket is
-# the odd series sum_k t**(2k+1)/(2k+1), k >= 1. It is only needed for
-# 0 <= z <= _Z_SWITCH = 0.1, where t <= 0.048 and 7 terms reach rounding
-# (t**14 < 1e-18 relative to the first term).
-_Z_SWITCH = LOG1PMX_MAX = 0.1
+# the odd series sum_k t**(2k+1)/(2k+1), k >= 1, of which 7 terms are kept: they reach 1e-18
+# of the result for z <= 0.165 (t <= 0.076; see _SERIES_Z_MAX). Poiseuille uses it for
+# 0 <= z <= LOG1PMX_MAX = 0.1, H for z < _Z_SWITCH = 0.165.
+LOG1PMX_MAX = 0.1
 _ATANH_TAIL = tuple(1.0 / (2 * k + 1) for k in range(1, 8))
 _ATANH_TAIL_2 = tuple(2.0 * c for c in _ATANH_TAIL)  # with the factor 2 folded in
+_C1, _C2, _C3, _C4, _C5, _C6, _C7 = _ATANH_TAIL_2  # unrolled in _log1pmx (a root solve's hot path)
+
+#: Largest z for which the first k terms of S suffice (k = 2..7, index k - 2): the k + 1-th
+#: term is then below 1e-18 of log1pmx(z) (a thousandth of its rounding error). That term is
+#: t^(2k+3)/(2k+3) in atanh(t) - t, i.e. t t2^k/(2k+3) relative to log1pmx ~ -t z.
+_SERIES_Z_MAX = tuple(2.0 * t / (1.0 - t) for t in
+                      ((1e-18 * (2 * k + 3)) ** (1.0 / (2 * k + 1)) for k in range(2, 8)))
+#: H switches from its log1pmx form to its log1p form where the 7-term series stops being exact
+#: to rounding, z = 0.165: below it the log1pmx form is the more accurate one (<= ~6 ulps, against
+#: up to ~45 ulps for the log1p form at z = 0.1, whose first-order terms cancel, ~33 at 0.165;
+#: measured against mpmath quadrature for kappa = 1e-3 ... 1e3, tests/test_kernels.py).
+_Z_SWITCH = _SERIES_Z_MAX[-1]
 
 
 def _log1pmx(z):
-    """log(1 + z) - z for 0 <= z <= 0.1, accurate to rounding: t (2 t^2 S(t^2) - z) with
+    """log(1 + z) - z for 0 <= z <= 0.165, accurate to rounding: t (2 t^2 S(t^2) - z) with
     t = z/(2+z), S the tail series (z^2/(2+z) = t z). Floats; _log1pmx_array is the same
     arithmetic on arrays."""
     t = z / (z + 2.0)
     t2 = t * t
-    acc = t2 * _ATANH_TAIL_2[-1] + _ATANH_TAIL_2[-2]
-    for c in _ATANH_TAIL_2[-3::-1]:
-        acc = acc * t2 + c
+    acc = (((((t2 * _C7 + _C6) * t2 + _C5) * t2 + _C4) * t2 + _C3) * t2 + _C2) * t2 + _C1
     return (acc * t2 - z) * t
 
 
@@ -99,7 +110,7 @@ def _operand(value: float) -> np.ndarray:
 
 
 _TWO = _operand(2.0)
-_ONE = _operand(1.0)
+_ONE = ONE = _operand(1.0)  # ONE: for the profiles of other modules
 _Z_SWITCH_ARRAY = _operand(_Z_SWITCH)
 
 
@@ -109,13 +120,28 @@ def _log1pmx_coefficients(scale: float) -> tuple:
     return tuple(_operand(scale * c) for c in reversed(_ATANH_TAIL_2)), _operand(scale)
 
 
-def _log1pmx_array(z, scale=1.0):
+def _series_terms(z_max: float) -> int:
+    """Number of terms of S that _log1pmx_array needs for 0 <= z <= z_max (<= 0.165)."""
+    for k, limit in enumerate(_SERIES_Z_MAX, start=2):
+        if z_max <= limit:
+            return k
+    return len(_ATANH_TAIL_2)
+
+
+_DEFAULT_TERMS = _series_terms(LOG1PMX_MAX)
+
+
+def _log1pmx_array(z, scale=1.0, z_max=LOG1PMX_MAX):
     """scale * _log1pmx(z) for an ndarray, in place: t (2 t^2 S(t^2) - z), S the tail series.
 
     The same arithmetic as _log1pmx (z^2/(2+z) = t z) with the factor 2 and ``scale`` folded
-    into the coefficients.
+    into the coefficients; with every entry at most ``z_max`` the series stops where its next
+    term is below 1e-18 of the result (six terms at z = 0.1 instead of seven: each Horner
+    term is two numpy calls, the dominant cost at profile sizes).
     """
     coefficients, scale_0d = _log1pmx_coefficients(scale)
+    terms = _DEFAULT_TERMS if z_max == LOG1PMX_MAX else _series_terms(z_max)
+    coefficients = coefficients[len(coefficients) - terms:]
     t = z / (z + _TWO)
     t2 = t * t
     acc = t2 * coefficients[0]
@@ -175,11 +201,15 @@ def integrand_log_slope(rho, rho_c, kappa, law):
     return 1.0 / rho - 2.5 * kappa / w2
 
 
-def antiderivative(rho, rho_c, kappa, law, xp):
-    """H(rho) = integral of h from 0 to rho, evaluated without cancellation."""
+def antiderivative(rho, rho_c, kappa, law, xp, increasing=False):
+    """H(rho) = integral of h from 0 to rho, evaluated without cancellation.
+
+    ``increasing``: ``rho`` is an ndarray that increases along its length (a profile, to
+    rounding), which lets the array form find where z crosses _Z_SWITCH by bisection.
+    """
     if xp is ScalarMath:
         return antiderivative_and_integrand(rho, rho_c, kappa, law)[0]
-    return _antiderivative_array(rho, rho_c, kappa, law)
+    return _antiderivative_array(rho, rho_c, kappa, law, increasing)
 
 
 def antiderivative_and_integrand(rho, rho_c, kappa, law):
@@ -217,7 +247,7 @@ def _full_law_constants(kappa: float):
 _FOUR_THIRDS, _TWO_THIRDS = _operand(4.0 / 3.0), _operand(2.0 / 3.0)
 
 
-def _antiderivative_array(rho, rho_c, kappa, law):
+def _antiderivative_array(rho, rho_c, kappa, law, increasing=False):
     """antiderivative() for ndarrays: the same two forms, in place, constants folded.
 
     With B = sqrt(1 + kappa) (``b`` of the module docstring) both forms are
@@ -225,8 +255,10 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     G = (2/kappa) (w-1)^2 / (B^3 w (B-w)) + log1pmx(z) / B^5 (z < _Z_SWITCH) or
     G = -2 (w-1) / (kappa B^4 w) + log1p(z) / B^5. Where ``rho`` increases along the array
     (a profile), z does too and each form works in place on a slice; otherwise on masks.
+    With ``increasing`` the slice is found by bisection (an entry out of order by rounding
+    lies within rounding of the switch, where both forms are accurate).
     """
-    if np.ndim(rho) == 0:
+    if not isinstance(rho, np.ndarray) or rho.ndim == 0:  # (np.ndim costs a Python call)
         rho_c = 1.0 if rho_c is None else float(rho_c)
         return np.float64(antiderivative_and_integrand(float(rho), rho_c, kappa, law)[0])
     if law == "linear":
@@ -248,25 +280,32 @@ def _antiderivative_array(rho, rho_c, kappa, law):
     bmw /= w + b  # b - w, from 1 - rho
     z = wm1 * z_factor
     z /= bmw
-    small = z < _Z_SWITCH_ARRAY
-    n_small = int(np.count_nonzero(small))
     H = w * f1  # F
     H += f0
     H /= w2
+    if increasing:
+        n_small = int(z.searchsorted(_Z_SWITCH))
+        small = None
+    else:
+        small = z < _Z_SWITCH_ARRAY
+        n_small = int(np.count_nonzero(small))
     if n_small == 0 or n_small == z.size:
-        parts = ((slice(None), n_small > 0),)
-    elif small[:n_small].all():  # a prefix
+        parts = ((None, n_small > 0),)  # one form on the whole arrays
+    elif small is None or small[:n_small].all():  # a prefix
         parts = ((slice(0, n_small), True), (slice(n_small, None), False))
     else:
         parts = ((small, True), (~small, False))
     for part, is_small in parts:
-        H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
+        if part is None:
+            H_p, wm1_p, w_p, bmw_p, z_p = H, wm1, w, bmw, z
+        else:
+            H_p, wm1_p, w_p, bmw_p, z_p = H[part], wm1[part], w[part], bmw[part], z[part]
         if is_small:
             H_p += np.divide(c_small, bmw_p)
             q = wm1_p * wm1_p
             q /= w_p
             H_p *= q
-            H_p += _log1pmx_array(z_p, c_log)
+            H_p += _log1pmx_array(z_p, c_log, z_p.item(-1) if increasing else _Z_SWITCH)
         else:
             r = wm1_p / w_p
             H_p *= r
@@ -276,7 +315,7 @@ def _antiderivative_array(rho, rho_c, kappa, law):
             lg = np.log1p(z_p)
             lg *= _log1pmx_coefficients(c_log)[1]
             H_p += lg
-        if not isinstance(part, slice):  # a mask gave copies
+        if part is not None and not isinstance(part, slice):  # a mask gave copies
             H[part] = H_p
     return H
 
