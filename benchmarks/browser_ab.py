@@ -26,7 +26,6 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from benchmarks import browser_latency as bl  # noqa: E402
-from paper import _render  # noqa: E402
 
 __all__ = ["compare", "main"]
 
@@ -39,12 +38,7 @@ def compare(urls: dict[str, str], samples: int = 36, rounds: int = 3,
     out: dict = {}
     per_round = max(5, samples // rounds)
     with sync_playwright() as pw, tempfile.TemporaryDirectory() as udd:
-        ctx = pw.chromium.launch_persistent_context(
-            udd, executable_path=_render.CHROMIUM, headless=True,
-            args=list(_render.CHROMIUM_ARGS), viewport={"width": 1600, "height": 1200})
-        page = ctx.new_page()
-        cdp = ctx.new_cdp_session(page)
-        cdp.send("Performance.enable")
+        ctx, page, cdp = bl.open_browser(pw, udd)
         for _ in range(rounds):
             for label, path, slider, source, values in bl.CASES:
                 for name, url in urls.items():

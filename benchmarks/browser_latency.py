@@ -58,7 +58,7 @@ if str(ROOT) not in sys.path:
 from benchmarks import serving  # noqa: E402
 from paper import _render  # noqa: E402  (the project's one Chromium configuration)
 
-__all__ = ["CASES", "measure", "main"]
+__all__ = ["CASES", "measure", "open_browser", "main"]
 
 #: (label, page path, slider CSS class, source name, slider model values to cycle;
 #: the log sliders move over log10 of the value).
@@ -187,6 +187,18 @@ def _stats(ms: list[float]) -> dict[str, float]:
     return {"median": statistics.median(s), "p95": p95, "n": len(s)}
 
 
+def open_browser(pw, user_data_dir: str):
+    """Headless Chromium (the project's configuration) with one page and its CDP session,
+    Chromium's performance counters enabled: ``(context, page, cdp)``."""
+    ctx = pw.chromium.launch_persistent_context(
+        user_data_dir, executable_path=_render.CHROMIUM, headless=True,
+        args=list(_render.CHROMIUM_ARGS), viewport={"width": 1600, "height": 1200})
+    page = ctx.new_page()
+    cdp = ctx.new_cdp_session(page)
+    cdp.send("Performance.enable")
+    return ctx, page, cdp
+
+
 def _open(page, url: str, slider: str, source: str) -> int:
     page.goto(url)
     page.wait_for_function(READY_JS, arg=source, timeout=60_000)
@@ -223,12 +235,7 @@ def measure(samples: int = 60, pause_ms: int = 40, rounds: int = 3, drag: bool =
                  _nullserver(url))
     with server_cm as server, sync_playwright() as pw, \
             tempfile.TemporaryDirectory() as udd:
-        ctx = pw.chromium.launch_persistent_context(
-            udd, executable_path=_render.CHROMIUM, headless=True,
-            args=list(_render.CHROMIUM_ARGS), viewport={"width": 1600, "height": 1200})
-        page = ctx.new_page()
-        cdp = ctx.new_cdp_session(page)
-        cdp.send("Performance.enable")
+        ctx, page, cdp = open_browser(pw, udd)
         loads = []
         for _ in range(3):
             t0 = time.perf_counter()

@@ -51,19 +51,27 @@ MOVE_JS = """async ([slider_class, value]) => {
   for (let i = 0; i < 3; i++) await new Promise(r => requestAnimationFrame(r));
 }"""
 
-#: Count the paints of every displayed plot, by title, from now on (window.muIPaints).
-COUNT_PAINTS_JS = "() => {" + PLOT_VIEWS_JS + """
-  window.muIPaints = {};
-  for (const pv of plots) {
+
+
+def _count_calls_js(method: str, store: str) -> str:
+    """JS counting, from now on, the calls of every displayed plot view's ``method``, by
+    plot title, in ``window[store]`` (a second call restarts the counts)."""
+    return "() => {" + PLOT_VIEWS_JS + f"""
+  window.{store} = {{}};
+  for (const pv of plots) {{
     const title = pv.model.title.text;
-    window.muIPaints[title] = 0;
-    if (pv.muICounted) continue;  // counting already (an earlier call)
-    const paint = pv._actual_paint.bind(pv);
-    pv._actual_paint = () => { window.muIPaints[title] = (window.muIPaints[title] || 0) + 1;
-                               paint(); };
-    pv.muICounted = true;
-  }
-}"""
+    window.{store}[title] = 0;
+    if (pv.muICounting_{method}) continue;  // counting already (an earlier call)
+    const call = pv.{method}.bind(pv);
+    pv.{method} = (...args) => {{ window.{store}[title] = (window.{store}[title] || 0) + 1;
+                                   return call(...args); }};
+    pv.muICounting_{method} = true;
+  }}
+}}"""
+
+
+#: Count the paints of every displayed plot, by title, from now on (window.muIPaints).
+COUNT_PAINTS_JS = _count_calls_js("_actual_paint", "muIPaints")
 
 #: Count, from now on, the computed-style reads of the displayed plots' own elements
 #: (window.muIFontReads): what PlotView.base_font_size reads.
@@ -81,20 +89,7 @@ COUNT_FONT_READS_JS = "() => {" + PLOT_VIEWS_JS + """
 
 #: Count, from now on, the repaints of each displayed plot's primary canvas (its image,
 #: glyphs, axes and labels; the "overlay" level has a canvas of its own), by title.
-COUNT_PRIMARY_JS = "() => {" + PLOT_VIEWS_JS + """
-  window.muIPrimary = {};
-  for (const pv of plots) {
-    const title = pv.model.title.text;
-    window.muIPrimary[title] = 0;
-    if (pv.muIPrimaryCounted) continue;
-    const paint = pv._paint_primary.bind(pv);
-    pv._paint_primary = (...args) => {
-      window.muIPrimary[title] = (window.muIPrimary[title] || 0) + 1;
-      return paint(...args);
-    };
-    pv.muIPrimaryCounted = true;
-  }
-}"""
+COUNT_PRIMARY_JS = _count_calls_js("_paint_primary", "muIPrimary")
 
 #: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
 #: adopted sheets) mentions a --bk-* custom property; the matching rule texts.
