@@ -352,7 +352,8 @@ def _step_state(step, rho_b, rho_t, rho_t_c, d_rho_b, el, x_b, kappa, law):
 
 def _full_gap_velocity(y, x, kappa_rho, kappa_rho_c, rho_b, rho_t_c, w_t2, Lambda, alpha, el,
                        rheology):
-    """(u*(y*), w) when the whole gap flows: Eq. 13, alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
+    """(u*(y*), w) when the whole gap flows (Eq. 13):
+    alpha eps u* = I0 kappa w_t^3 (H(rho) - H(rho_b)).
 
     ``x`` is P*(y*), ``kappa_rho`` and ``kappa_rho_c`` kappa times the reduced friction and its
     complement (``kappa_rho_c`` None for the linear law), w = sqrt(1 + kappa rho). The
