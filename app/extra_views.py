@@ -62,9 +62,74 @@ def _contour_generator(x_log: np.ndarray, y_log: np.ndarray, z: np.ndarray):
     """A contourpy generator over a log-spaced grid, in log10 coordinates.
 
     In log10 coordinates the grid is uniform, so contourpy's linear interpolation
-    between nodes is the right one.
+    between nodes is the right one. A finite field strictly monotone along both axes
+    (Λ_critical grows with α and falls with ε) gets :class:`_MonotoneIsolines`, the
+    same lines at a fraction of the cost (the boundary is redrawn on every Λ move).
     """
+    if _MonotoneIsolines.applies(z):
+        return _MonotoneIsolines(x_log, y_log, z)
     return contourpy.contour_generator(x_log, y_log, z, name="serial")
+
+
+class _MonotoneIsolines:
+    """Isolines of a field strictly monotone along both axes of a grid, as contourpy draws them.
+
+    Each row and each column of such a field crosses a level at most once, and the isoline
+    is one monotone curve: its vertices are those crossings, linearly interpolated between
+    the two nodes of the edge (contourpy's rule), ordered along x. ``lines(level)`` has
+    contourpy's form: a list of (n, 2) arrays of (x, y), here none or one.
+
+    Parameters
+    ----------
+    x, y : numpy.ndarray
+        Node coordinates along the columns (``z[:, i]``) and the rows (``z[j, :]``).
+    z : numpy.ndarray
+        The field, shape (len(y), len(x)), finite and strictly monotone along both axes
+        (:meth:`applies`).
+    """
+
+    def __init__(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> None:
+        self.x, self.y, self.z = np.asarray(x, float), np.asarray(y, float), z
+        self.x_rising = bool(z[0, -1] > z[0, 0])
+        self.y_rising = bool(z[-1, 0] > z[0, 0])
+
+    @staticmethod
+    def applies(z: np.ndarray) -> bool:
+        """Whether ``z`` is finite and strictly monotone along each axis (one sense each)."""
+        if z.ndim != 2 or min(z.shape) < 2 or not np.isfinite(z).all():
+            return False
+        return all(bool((d > 0).all() or (d < 0).all())
+                   for d in (np.diff(z, axis=1), np.diff(z, axis=0)))
+
+    def lines(self, level: float) -> list[np.ndarray]:
+        """The isoline ``z = level``: ``[]`` or ``[array of (x, y) vertices]``."""
+        z, x, y = self.z, self.x, self.y
+        # Nodes at or below the level: per row a prefix (z rising along x) or a suffix,
+        # whose lengths give the columns' counts too (node (j, i) is below iff i is in
+        # row j's run), without a second pass over the grid.
+        in_row = np.count_nonzero(z <= level, axis=1)
+        start = np.sort(x.size - in_row if not self.x_rising else in_row)
+        edge = np.searchsorted(start, np.arange(x.size), side="right")
+        in_column = edge if not self.x_rising else y.size - edge
+        # Crossings of the edges along x (one per row), then along y (one per column).
+        pts = []
+        for field, nodes, across, count, rising, along_x in (
+                (z, x, y, in_row, self.x_rising, True),
+                (z.T, y, x, in_column, self.y_rising, False)):
+            first = count - 1 if rising else field.shape[1] - count - 1
+            rows = np.flatnonzero((first >= 0) & (first <= field.shape[1] - 2))
+            i = first[rows]
+            z0, z1 = field[rows, i], field[rows, i + 1]
+            at = nodes[i] + (level - z0) / (z1 - z0) * (nodes[i + 1] - nodes[i])
+            pts.append((at, across[rows]) if along_x else (across[rows], at))
+        px = np.concatenate([pts[0][0], pts[1][0]])
+        py = np.concatenate([pts[0][1], pts[1][1]])
+        if px.size < 2:
+            return []
+        # Along the curve x and y both grow when z grows along one axis and falls along
+        # the other, else y falls as x grows.
+        order = np.lexsort((py if self.x_rising != self.y_rising else -py, px))
+        return [np.column_stack([px[order], py[order]])]
 
 
 def _contour_lines(gen, level: float) -> tuple[list[np.ndarray], list[np.ndarray]]:
