@@ -29,6 +29,7 @@ if _ROOT not in sys.path:
 
 import panel as pn  # noqa: E402
 import param  # noqa: E402
+from bokeh.core.property.validation import validate  # noqa: E402
 
 import muI_core as core  # noqa: E402
 from app import markup, paint_fixes, patch_messages, sessions  # noqa: E402
@@ -250,11 +251,16 @@ class Explorer(pn.viewable.Viewer):
         """Push the current state into widgets and data sources; never raises.
 
         Skipped while the state applies a change (its end moves ``revision``).
+        Bokeh's property validation is off meanwhile (its documented switch for update
+        callbacks, :func:`bokeh.core.property.validation.validate`): every value drawn
+        comes from a validated state through this code, never from the browser, and
+        checking the types of ~40 assignments was ~10 % of a move's server time
+        (``tests/app/test_refresh_cost.py`` re-validates what it stored).
         """
         if self.state.in_transaction:
             return
         try:
-            with pn.io.hold():
+            with pn.io.hold(), validate(False):
                 self._render()
         except Exception as err:  # never let a traceback reach the page or the log
             log.warning("refresh failed: %s: %s", type(err).__name__, err)

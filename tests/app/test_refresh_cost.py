@@ -124,3 +124,45 @@ def test_set_changed_reads_bokeh_s_store_and_sees_what_the_getter_sees(monkeypat
     reads.clear()
     set_changed(label, text="a", text_color="red")  # both set now
     assert reads == []
+
+
+def _invalid_values(doc) -> list:
+    """Every value stored in a model of ``doc`` that Bokeh's validation would refuse."""
+    return [(type(model).__name__, name, value)
+            for model in doc.models for name, value in model._property_values.items()
+            if not model.lookup(name).property.is_valid(value)]
+
+
+def test_a_redraw_skips_bokeh_s_validation_and_stores_only_valid_values(explorer, moved,
+                                                                        monkeypatch):
+    from bokeh.core.property.bases import validation_on
+    from bokeh.document import Document
+    from bokeh.models import Label
+
+    seen = []
+    real = explorer.profiles.update
+    monkeypatch.setattr(explorer.profiles, "update",
+                        lambda *a, **k: seen.append(validation_on()) or real(*a, **k))
+    doc = Document()
+    explorer.page().get_root(doc)
+    state = explorer.state
+    moved(15.0)
+    assert seen == [False] and validation_on()  # off in the redraw only
+    # What it stored without validation is what validation accepts (no value that Bokeh
+    # would have refused or converted), through every configuration, both units and
+    # moves that change the regime.
+    for configuration in ("poiseuille", "inclined_plane", "plane_shear"):
+        for units in ("si", "dimensionless"):
+            state.commit((state, "configuration", configuration))
+            state.commit((state, "units", units))
+            assert _invalid_values(doc) == []
+    for Lambda in (1.5, 3.0, 40.0):
+        moved(Lambda)
+        assert _invalid_values(doc) == []
+    # Control: the check sees a value stored without validation that Bokeh refuses.
+    label = Label(x=0.0, y=0.0, text="a")
+    doc.add_root(label)
+    from bokeh.core.property.validation import validate
+    with validate(False):
+        label.text = 3
+    assert _invalid_values(doc) == [("Label", "text", 3)]
