@@ -28,16 +28,37 @@ def set_changed(obj, **values) -> None:
     """
     if isinstance(obj, HasProps):
         # A value set before is read from Bokeh's own store (what the property's getter
-        # returns, without its descriptor machinery); a default through the getter.
+        # returns, without its descriptor machinery); a default from _bokeh_value.
         set_before = obj._property_values
         changed = {k: v for k, v in values.items()
-                   if (set_before[k] if k in set_before else getattr(obj, k)) != v}
+                   if (set_before[k] if k in set_before else _bokeh_value(obj, k)) != v}
         if changed:
             obj.update(**changed)
         return
     changed = {k: v for k, v in values.items() if getattr(obj, k) != v}
     if changed:
         obj.param.update(**changed)
+
+
+#: The default of a Bokeh property that is the same for every instance of a class (not
+#: themed, not a container or a callable), by (class, name): Bokeh computes such a
+#: default anew on each read (~20 us: overridden defaults, theme), and a value equal to
+#: its default is never stored, so a range starting at 0 would pay it on every move.
+_STABLE_DEFAULTS: dict[tuple[type, str], object] = {}
+
+
+def _bokeh_value(obj: HasProps, name: str):
+    """``getattr(obj, name)`` for a property of ``obj`` that was never set."""
+    themed = obj.themed_values()
+    if themed and name in themed:
+        return getattr(obj, name)
+    key = (type(obj), name)
+    if key in _STABLE_DEFAULTS:
+        return _STABLE_DEFAULTS[key]
+    value = getattr(obj, name)
+    if not obj.lookup(name).has_unstable_default(obj):
+        _STABLE_DEFAULTS[key] = value
+    return value
 
 
 def set_columns(source, data: dict[str, np.ndarray]) -> None:

@@ -21,6 +21,16 @@ def explorer():
     return Explorer()
 
 
+@pytest.fixture(scope="module")
+def document(explorer):
+    """The explorer's page in a Bokeh document (its models, as a served page has them)."""
+    from bokeh.document import Document
+
+    doc = Document()
+    doc.add_root(explorer.page().get_root(doc))
+    return doc
+
+
 @pytest.fixture
 def moved(explorer):
     """A function moving the Λ slider as the browser does (its ``_process_events``)."""
@@ -105,13 +115,16 @@ def test_set_changed_reads_bokeh_s_store_and_sees_what_the_getter_sees(monkeypat
     from bokeh.core.property.descriptors import PropertyDescriptor
     from bokeh.models import Label, Range1d
 
+    from app import updates
     from app.updates import set_changed
 
+    monkeypatch.setattr(updates, "_STABLE_DEFAULTS", {})  # no default read before
     label, span = Label(text="a", x=1.0), Range1d(start=0.5, end=1.5)
     reads = []
     real = PropertyDescriptor.__get__
     monkeypatch.setattr(PropertyDescriptor, "__get__",
-                        lambda self, obj, owner=None: reads.append(self.name)
+                        lambda self, obj, owner=None: (obj is not None  # instance reads
+                                                       and reads.append(self.name))
                         or real(self, obj, owner))
     set_changed(label, text="a", x=1.0)  # set before: compared without the getter
     set_changed(span, start=0.5, end=1.5)
@@ -124,6 +137,59 @@ def test_set_changed_reads_bokeh_s_store_and_sees_what_the_getter_sees(monkeypat
     reads.clear()
     set_changed(label, text="a", text_color="red")  # both set now
     assert reads == []
+    # A default that is the same for every instance of the class is read once per class:
+    # Range1d's start (0) is never stored by an equal assignment.
+    fresh = [Range1d(end=2.0) for _ in range(3)]
+    reads.clear()
+    for r in fresh:
+        set_changed(r, start=0.0, end=2.0)
+    assert reads == ["start"]
+    set_changed(fresh[0], start=0.25)
+    assert fresh[0].start == 0.25 and fresh[1].start == 0.0
+
+
+@pytest.mark.filterwarnings("ignore::bokeh.util.warnings.BokehDeprecationWarning")
+def test_the_defaults_set_changed_keeps_are_what_bokeh_s_getter_returns(document):
+    """Every property never set in the explorer's document (each model class, themed or
+    not), read twice (the second from the kept defaults), against Bokeh's getter."""
+    from bokeh.document import Document
+    from bokeh.models import Label
+    from bokeh.themes import Theme
+
+    from app.updates import _bokeh_value
+
+    doc = document
+    unset = [(m, name, getattr(m, name)) for m in doc.models for name in m.properties()
+             if name not in m._property_values and _readable(m, name)]
+    assert len(unset) > 1000
+    for _ in range(2):
+        assert [(m, n) for m, n, v in unset if not _same(_bokeh_value(m, n), v)] == []
+    doc = Document()
+    themed = Label(x=0.0, y=0.0)
+    doc.add_root(themed)
+    # A theme's value wins over the class default kept before.
+    assert _bokeh_value(themed, "text_color") == "#444444"
+    doc.theme = Theme(json={"attrs": {"Label": {"text_color": "red"}}})
+    assert _bokeh_value(themed, "text_color") == "red" == themed.text_color
+    assert _bokeh_value(Label(x=0.0, y=0.0), "text_color") == "#444444"
+
+
+def _readable(model, name) -> bool:
+    """Whether the property has a value (a read-only one set by the browser may not)."""
+    from bokeh.core.property.descriptors import UnsetValueError
+
+    try:
+        getattr(model, name)
+    except UnsetValueError:
+        return False
+    return True
+
+
+def _same(a, b) -> bool:
+    try:
+        return bool(a == b) or a is b
+    except (TypeError, ValueError):  # arrays
+        return a is b or str(a) == str(b)
 
 
 def _invalid_values(doc) -> list:
@@ -133,18 +199,17 @@ def _invalid_values(doc) -> list:
             if not model.lookup(name).property.is_valid(value)]
 
 
-def test_a_redraw_skips_bokeh_s_validation_and_stores_only_valid_values(explorer, moved,
-                                                                        monkeypatch):
+def test_a_redraw_skips_bokeh_s_validation_and_stores_only_valid_values(explorer, document,
+                                                                        moved, monkeypatch):
     from bokeh.core.property.bases import validation_on
-    from bokeh.document import Document
     from bokeh.models import Label
 
     seen = []
     real = explorer.profiles.update
     monkeypatch.setattr(explorer.profiles, "update",
                         lambda *a, **k: seen.append(validation_on()) or real(*a, **k))
-    doc = Document()
-    explorer.page().get_root(doc)
+    doc = document
+    assert len(doc.models) > 500
     state = explorer.state
     moved(15.0)
     assert seen == [False] and validation_on()  # off in the redraw only
