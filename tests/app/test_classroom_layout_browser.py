@@ -9,6 +9,7 @@ screenshots of every lesson step at both sizes are ``scripts/lesson_screenshots.
 from __future__ import annotations
 
 import re
+import time
 
 import numpy as np
 import pytest
@@ -54,6 +55,37 @@ CANVASES_JS = """() => {
   return out;
 }"""
 
+#: The paper-figure frames: [frames, frames with a drawn canvas, the [left, right] of every
+#: drawn canvas inside them in page coordinates] (through shadow roots and into the frames).
+PAPER_CANVASES_JS = """() => {
+  const frames = [];
+  const boxes = [];
+  const walk = (root, found) => {
+    for (const el of root.querySelectorAll("*")) {
+      found(el);
+      if (el.shadowRoot) walk(el.shadowRoot, found);
+    }
+  };
+  walk(document, (el) => {
+    if (el.tagName === "IFRAME" && el.classList.contains("paper-figure")) frames.push(el);
+  });
+  let drawn = 0;
+  for (const frame of frames) {
+    const doc = frame.contentDocument;
+    if (!doc || !doc.body) continue;
+    const left = frame.getBoundingClientRect().left;
+    const mine = [];
+    walk(doc, (el) => {
+      if (el.tagName !== "CANVAS") return;
+      const r = el.getBoundingClientRect();
+      if (r.width > 0 && r.height > 0) mine.push([left + r.left, left + r.right]);
+    });
+    if (mine.length) drawn += 1;
+    boxes.push(...mine);
+  }
+  return [frames.length, drawn, boxes];
+}"""
+
 #: The computed font size [px] of the first element of class `css` (through shadow roots).
 COMPUTED_FONT_JS = """(css) => {
   const find = (root) => {
@@ -67,6 +99,10 @@ COMPUTED_FONT_JS = """(css) => {
   const inner = el.shadowRoot ? el.shadowRoot.querySelector("div") || el : el;
   return parseFloat(getComputedStyle(inner).fontSize);
 }"""
+
+
+#: The computed font size [px] of an element (a button inside a widget's shadow root).
+BUTTON_FONT_JS = "(el) => parseFloat(getComputedStyle(el).fontSize)"
 
 
 def _axis_labels(p) -> list[str]:
@@ -87,6 +123,11 @@ def test_present_mode_has_big_plot_text_no_sidebar_and_exits(server, page):
     assert not small, small
     assert p.evaluate(COMPUTED_FONT_JS, "regime-status") >= 20
     assert p.evaluate(COMPUTED_FONT_JS, "lesson-text") >= 20
+    # The lesson buttons a presenter clicks: >= 18 px text, taller than a default button.
+    buttons = [p.locator(f"{css} button") for css in (".lesson-prev", ".lesson-next",
+                                                        ".lesson-show-answer")]
+    assert all(b.evaluate(BUTTON_FONT_JS) >= 18 for b in buttons)
+    assert all(b.bounding_box()["height"] >= 40 for b in buttons)
     # The four profiles side by side across the screen, inside it.
     boxes = p.evaluate(CANVASES_JS)
     assert all(0 <= left and right <= 1920 for left, right in boxes)
@@ -98,6 +139,11 @@ def test_present_mode_has_big_plot_text_no_sidebar_and_exits(server, page):
     p.wait_for_function("() => !window.location.search.includes('present')", timeout=10_000)
     assert p.locator(".present-button button").inner_text() == "Present"
     assert min(s[2] for s in p.evaluate(FONT_SIZES_JS)) < 18  # normal sizes again
+    p.wait_for_function(f"(el) => ({BUTTON_FONT_JS})(el) < 18",
+                        arg=buttons[1].element_handle(), timeout=10_000)
+    assert all(b.bounding_box()["height"] < 40 for b in buttons)
+    # a text that had no size of its own loses the presentation's (not left at 24 px)
+    assert p.evaluate(COMPUTED_FONT_JS, "lesson-position") < 20
     p.set_viewport_size({"width": 1600, "height": 1300})
 
 
@@ -124,6 +170,20 @@ def test_small_screens_do_not_scroll_sideways(server, page, width, height):
     status = p.locator(STATUS).first.bounding_box()
     assert sidebar["y"] + sidebar["height"] <= status["y"]
     assert sidebar["width"] >= width - 30
+    # The paper-figures tab: each figure (fixed-size plots of up to 1200 px) scales to the width.
+    p.get_by_text("Paper figures", exact=True).first.click()
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        frames, drawn, boxes = p.evaluate(PAPER_CANVASES_JS)
+        if frames >= 10 and drawn == frames:
+            break
+        p.wait_for_timeout(250)
+    assert frames >= 10 and drawn == frames, (frames, drawn)
+    p.wait_for_timeout(500)  # the plots have scaled to their frames
+    frames, drawn, boxes = p.evaluate(PAPER_CANVASES_JS)
+    outside = [b for b in boxes if b[0] < -0.5 or b[1] > width + 0.5]
+    assert not outside, outside
+    assert p.evaluate("() => document.documentElement.scrollWidth") <= width
     p.set_viewport_size({"width": 1600, "height": 1300})
 
 
