@@ -1,4 +1,4 @@
-"""Three BokehJS 3.9 behaviours that made each plot repaint cost several style recalculations.
+"""Four BokehJS 3.9 behaviours that made each plot repaint cost style recalculations.
 
 Found with a Chrome trace of Λ moves (``benchmarks/browser_trace.py``): one move repaints
 six plots, and before these fixes the paints spent most of their time in forced style
@@ -28,13 +28,20 @@ The fixes, installed once per page by :func:`install` (a ``CustomJS`` run at Bok
 * a legend rebuilds its items only when its entries change, compared the way the legend's
   own paint compares them (``_should_rerender_items``: same items, same labels), else it only
   refreshes their muted / hidden state; a change of the legend model itself still
-  re-renders it whole.
+  re-renders it whole;
+* a plot's font size is read once per paint: ``PlotView.base_font_size`` reads
+  ``getComputedStyle(plot).fontSize`` for each text it draws or measures (title, axis
+  labels, tick labels, for their extents and their paint: ~8 reads per paint, ~7 ms of JS
+  per Λ move); within one ``repaint`` / ``paint`` / ``compute_layout`` call the value is
+  read once and kept, then dropped (a paint changes no font size; presentation mode's
+  bigger text is read by the next paint).
 
-All three patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``; the
+All four patch private BokehJS internals: ``pyproject.toml`` pins ``bokeh>=3.9,<3.10``; the
 script checks that each patched function exists (it leaves a missing one alone and says so
 in the console) and lists what it patched in ``window.muIPaintFixes``.
 ``tests/app/test_paint_fixes_browser.py`` checks that they are installed and what they are
-for: a repaint with nothing changed recalculates no style, a slider move rebuilds no legend.
+for: a repaint with nothing changed recalculates no style, a slider move rebuilds no legend,
+a plot's paint reads its computed style at most once.
 """
 
 from __future__ import annotations
@@ -45,7 +52,7 @@ __all__ = ["PAINT_FIXES_JS", "PATCHED", "install"]
 
 #: What the script patches, in the order it reports them in ``window.muIPaintFixes``.
 PATCHED = ("InlineStyleSheet._update", "VisualProperties._get_css_value",
-           "LegendView._render_items")
+           "LegendView._render_items", "PlotView.base_font_size")
 
 PAINT_FIXES_JS = """
 if (window.muIPaintFixes == null) {
@@ -83,10 +90,36 @@ if (window.muIPaintFixes == null) {
       };
       done.push("LegendView._render_items");
     }
+    const canvas = Bokeh.require("models/plots/plot_canvas");
+    const plot = canvas.PlotView && canvas.PlotView.prototype;
+    const font = plot && Object.getOwnPropertyDescriptor(plot, "base_font_size");
+    if (font && typeof font.get === "function" && typeof plot.repaint === "function" &&
+        typeof plot.paint === "function" && typeof plot.compute_layout === "function") {
+      const read = font.get;
+      Object.defineProperty(plot, "base_font_size", {
+        configurable: true,
+        get() {
+          if (!this.muIPainting) return read.call(this);
+          if (!("muIFontSize" in this)) this.muIFontSize = read.call(this);
+          return this.muIFontSize;
+        },
+      });
+      for (const name of ["repaint", "paint", "compute_layout"]) {
+        const method = plot[name];
+        plot[name] = function (...args) {
+          const outer = !this.muIPainting;
+          if (outer) { this.muIPainting = true; delete this.muIFontSize; }
+          try { return method.apply(this, args); } finally {
+            if (outer) { this.muIPainting = false; delete this.muIFontSize; }
+          }
+        };
+      }
+      done.push("PlotView.base_font_size");
+    }
   } catch (err) {
     console.warn("muI explorer: BokehJS paint fixes not installed:", err);
   }
-  if (done.length < 3) {
+  if (done.length < 4) {
     console.warn("muI explorer: BokehJS " + Bokeh.version + " lacks a patched function; " +
                  "installed: " + done.join(", "));
   }

@@ -51,19 +51,45 @@ MOVE_JS = """async ([slider_class, value]) => {
   for (let i = 0; i < 3; i++) await new Promise(r => requestAnimationFrame(r));
 }"""
 
-#: Count the paints of every displayed plot, by title, from now on (window.muIPaints).
-COUNT_PAINTS_JS = "() => {" + PLOT_VIEWS_JS + """
-  window.muIPaints = {};
-  for (const pv of plots) {
+
+
+def _count_calls_js(method: str, store: str) -> str:
+    """JS counting, from now on, the calls of every displayed plot view's ``method``, by
+    plot title, in ``window[store]`` (a second call restarts the counts)."""
+    return "() => {" + PLOT_VIEWS_JS + f"""
+  window.{store} = {{}};
+  for (const pv of plots) {{
     const title = pv.model.title.text;
-    window.muIPaints[title] = 0;
-    if (pv.muICounted) continue;  // counting already (an earlier call)
-    const paint = pv._actual_paint.bind(pv);
-    pv._actual_paint = () => { window.muIPaints[title] = (window.muIPaints[title] || 0) + 1;
-                               paint(); };
-    pv.muICounted = true;
+    window.{store}[title] = 0;
+    if (pv.muICounting_{method}) continue;  // counting already (an earlier call)
+    const call = pv.{method}.bind(pv);
+    pv.{method} = (...args) => {{ window.{store}[title] = (window.{store}[title] || 0) + 1;
+                                   return call(...args); }};
+    pv.muICounting_{method} = true;
+  }}
+}}"""
+
+
+#: Count the paints of every displayed plot, by title, from now on (window.muIPaints).
+COUNT_PAINTS_JS = _count_calls_js("_actual_paint", "muIPaints")
+
+#: Count, from now on, the computed-style reads of the displayed plots' own elements
+#: (window.muIFontReads): what PlotView.base_font_size reads.
+COUNT_FONT_READS_JS = "() => {" + PLOT_VIEWS_JS + """
+  window.muIPlotEls = new Set(plots.map(pv => pv.el));
+  window.muIFontReads = 0;
+  if (window.muIComputedStyle == null) {
+    const read = window.muIComputedStyle = window.getComputedStyle;
+    window.getComputedStyle = function (el, ...rest) {
+      if (window.muIPlotEls.has(el)) window.muIFontReads += 1;
+      return read.call(this, el, ...rest);
+    };
   }
 }"""
+
+#: Count, from now on, the repaints of each displayed plot's primary canvas (its image,
+#: glyphs, axes and labels; the "overlay" level has a canvas of its own), by title.
+COUNT_PRIMARY_JS = _count_calls_js("_paint_primary", "muIPrimary")
 
 #: Whether any stylesheet of the page (documents and shadow roots, <style> elements and
 #: adopted sheets) mentions a --bk-* custom property; the matching rule texts.
@@ -112,6 +138,25 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     p.evaluate(MOVE_JS, ["lambda-slider", 1.4])
     assert p.evaluate("() => window.muILegend.view.entries[0].el === window.muILegend.first")
     _each_plot_painted_once_per_move(p, "lambda-slider", [1.3, 1.1, 1.5, 1.2])
+    # A plot's paint reads its font size (computed style) once, not once per title, axis
+    # label and tick labels, and again for their extents (unpatched: ~8 per paint).
+    p.evaluate(COUNT_PAINTS_JS)
+    p.evaluate(COUNT_FONT_READS_JS)
+    for value in (1.4, 1.0):
+        p.evaluate(MOVE_JS, ["lambda-slider", value])
+    paints = sum(p.evaluate("() => window.muIPaints").values())
+    assert paints >= 12  # six plots, two moves
+    assert 0 < p.evaluate("() => window.muIFontReads") <= paints
+    # Plots whose only change on a Λ move is a mark (app.plots.MOVING_MARK) repaint their
+    # overlay canvas only: the regime map's image and the start-up curve are not redrawn.
+    p.evaluate(COUNT_PRIMARY_JS)
+    for value in (1.3, 1.1):
+        p.evaluate(MOVE_JS, ["lambda-slider", value])
+    primary = p.evaluate("() => window.muIPrimary")
+    assert primary["Velocity"] == primary["Inertial number"] == 2, primary
+    marks_only = [t for t in primary if t.startswith(("Λ_critical", "Start-up"))]
+    assert len(marks_only) == 2, primary
+    assert all(primary[t] == 0 for t in marks_only), primary
     # ...and a change of its entries still rebuilds it: Poiseuille names its own reference.
     p.get_by_role("button", name="Poiseuille", exact=True).click()
     wait_status(p, "plug in the")
@@ -122,6 +167,13 @@ def test_paint_fixes_installed_and_doing_their_job(server, page):
     assert shown == items
     assert shown != labels
     _each_plot_painted_once_per_move(p, "beta-slider", [0.95, 0.9, 1.1, 1.0])
+    # The β figures' curves depend on Λ only: a β move repaints their β line (an overlay).
+    p.evaluate(COUNT_PRIMARY_JS)
+    p.evaluate(MOVE_JS, ["beta-slider", 0.92])
+    primary = p.evaluate("() => window.muIPrimary")
+    beta_figures = [t for t in primary if t.startswith(("Maximum velocity", "Plug half-width"))]
+    assert len(beta_figures) == 2 and primary["Velocity"] == 1, primary
+    assert all(primary[t] == 0 for t in beta_figures), primary
 
 
 def _each_plot_painted_once_per_move(p, slider: str, values: list[float]) -> None:
