@@ -17,11 +17,12 @@ Examples
 >>> "creep length ℓ = 3.46 d" in plane_shear(nr, r, {"Lambda": 20.0}, core.GLASS_BEADS).text
 True
 
-In SI mode :func:`si_line` adds the lengths in millimetres (from the entry's ``to_si``, i.e.
-:func:`muI_core.nonlocal_plane_shear_si`, and the state's grain diameter ``d``):
+In SI mode the view's ``nonlocal_si_status`` (:func:`plane_shear_si`, ...) adds the lengths
+in millimetres (from the entry's ``to_si``, i.e. :func:`muI_core.nonlocal_plane_shear_si`,
+and the state's grain diameter ``d``):
 
 >>> si = core.nonlocal_plane_shear_si(nr, U0=0.1, H=0.01, P0=1e3)
->>> si_line(nr, si, {"d": 0.5e-3})
+>>> plane_shear_si(nr, si, {"d": 0.5e-3})
 '<br>SI (NGF): creep length ℓ = 1.73 mm (d = 0.5 mm).'
 """
 
@@ -32,7 +33,8 @@ import math
 import muI_core as core
 from app.status import Status, fmt
 
-__all__ = ["model_line", "generic", "plane_shear", "poiseuille", "inclined_plane", "si_line"]
+__all__ = ["model_line", "generic", "plane_shear", "poiseuille", "inclined_plane",
+           "plane_shear_si", "poiseuille_si", "inclined_plane_si", "no_si"]
 
 
 def model_line(result, rheology: core.Rheology) -> tuple[str, str]:
@@ -115,38 +117,32 @@ def _mm(x_m: float) -> str:
     return f"{fmt(x_m * 1e3)} mm"
 
 
-def _plane_shear_si(result, si: dict, inputs: dict) -> str:
+def plane_shear_si(result, si: dict, inputs: dict) -> str:
+    """The creep length ℓ [mm] of the nonlocal plane shear (``si``: its ``to_si``), or ""."""
     if not si["creep_length"] > 0.0:
         return ""
     return f"<br>SI (NGF): creep length ℓ = {_mm(si['creep_length'])} (d = {_mm(inputs['d'])})."
 
 
-def _poiseuille_si(result, si: dict, inputs: dict) -> str:
+def poiseuille_si(result, si: dict, inputs: dict) -> str:
+    """The channel's threshold gradient |K| [Pa/m] beside the state's K."""
     return (f"<br>SI (NGF): the channel flows for |K| > {fmt(-si['K_threshold'], 4)} Pa/m "
             f"(here {fmt(-inputs['K'], 4)} Pa/m).")
 
 
-def _inclined_plane_si(result, si: dict, inputs: dict) -> str:
+def inclined_plane_si(result, si: dict, inputs: dict) -> str:
+    """h_stop [mm] = h_stop/d [-] times the grain diameter d [m], or "" where none exists."""
     if math.isinf(result.h_stop):
         return ""
     return (f"<br>SI (NGF): h_stop = {_mm(result.h_stop * inputs['d'])} for d = "
             f"{_mm(inputs['d'])} (layer h = {_mm(inputs['h'])}).")
 
 
-#: The SI sentence of each nonlocal result type (``si_line``); a type not here has none.
-_SI_LINES = {
-    core.NonlocalPlaneShearResult: _plane_shear_si,
-    core.NonlocalPoiseuilleResult: _poiseuille_si,
-    core.NonlocalInclineResult: _inclined_plane_si,
-}
+def no_si(result, si: dict, inputs: dict) -> str:
+    """No SI sentence: the default ``nonlocal_si_status`` of :class:`app.views.ConfigurationView`.
 
-
-def si_line(result, si: dict, inputs: dict) -> str:
-    """The lengths of the nonlocal ``result`` in SI units (``<br>SI (NGF): ...``), or "".
-
-    ``si`` is the entry's ``to_si`` of the result (for plane shear the creep length [m] of
-    :func:`muI_core.nonlocal_plane_shear_si`, for the channel its ``K_threshold`` [Pa/m]),
-    ``inputs`` the state's SI inputs; h_stop [m] = h_stop/d [-] times the grain diameter d.
+    Each ``*_si`` above is ``nonlocal_si_status(nonlocal_result, si_outputs, si_inputs) ->
+    str`` (``<br>SI (NGF): ...``): ``si_outputs`` is the entry's ``to_si`` of the result,
+    ``si_inputs`` the state's SI inputs.
     """
-    line = _SI_LINES.get(type(result))
-    return "" if line is None else line(result, si, inputs)
+    return ""

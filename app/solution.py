@@ -36,7 +36,7 @@ import warnings
 import numpy as np
 
 import muI_core as core
-from app import markup, nonlocal_status, status
+from app import markup, status
 from app.views import VIEWS
 
 __all__ = ["PROFILE_POINTS", "PROFILE_COLUMNS", "NONLOCAL_COLUMNS", "Solution", "solve",
@@ -283,7 +283,7 @@ def _with_model(sol: Solution, entry, view, model, form, numbers, rheology, si_i
                "gamma_dot": np.abs(nr.gamma_dot)}
     words = view.nonlocal_status(nr, r, inputs, rheology)
     si = None if si_inputs is None else entry.to_si(nr, **si_inputs)
-    si_words = "" if si is None else nonlocal_status.si_line(nr, si, si_inputs)
+    si_words = "" if si is None else view.nonlocal_si_status(nr, si, si_inputs)
     return dataclasses.replace(
         sol, model=model, nonlocal_result=nr, nonlocal_profile=profile, nonlocal_si=si,
         regime=nr.regime,

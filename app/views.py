@@ -96,6 +96,9 @@ class ConfigurationView:
     nonlocal_status : callable
         ``nonlocal_status(nonlocal_result, local_result, numbers, rheology) -> Status``:
         the sentences of the nonlocal model (:mod:`app.nonlocal_status`).
+    nonlocal_si_status : callable
+        ``nonlocal_si_status(nonlocal_result, si_outputs, si_inputs) -> str``: its SI line
+        (``<br>SI (NGF): ...``, lengths in mm); :func:`app.nonlocal_status.no_si` by default.
     transient_sweep : str or None
         The number (a name of the entry's ``numbers``) that the plot of the start-up's
         ``time_to_steady`` sweeps (:mod:`app.transient_panel`); ``None``: no such plot.
@@ -112,6 +115,8 @@ class ConfigurationView:
     extra_views: tuple[type, ...] = ()
     legend_locations: Mapping[str, str] = dataclasses.field(
         default_factory=lambda: {"u": "bottom_right", "phi": "bottom_left"})
+    # (before nonlocal_status: that field's name shadows the module in the class body)
+    nonlocal_si_status: Callable[..., str] = nonlocal_status.no_si
     nonlocal_status: Callable[..., status.Status] = nonlocal_status.generic
     transient_sweep: str | None = None
 
@@ -126,6 +131,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
                        "creep": "creeping bed"},
         extra_views=(RegimeMap,),
         nonlocal_status=nonlocal_status.plane_shear,
+        nonlocal_si_status=nonlocal_status.plane_shear_si,
         transient_sweep="Lambda",
     ),
     "poiseuille": ConfigurationView(
@@ -142,6 +148,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
         extra_views=(NonlocalBetaView,),
         legend_locations={"u": "center_left", "phi": "center_left"},
         nonlocal_status=nonlocal_status.poiseuille,
+        nonlocal_si_status=nonlocal_status.poiseuille_si,
         transient_sweep="beta",
     ),
     "inclined_plane": ConfigurationView(
@@ -156,6 +163,7 @@ VIEWS: Mapping[str, ConfigurationView] = {
         extra_views=(NonlocalFlowRuleView,),
         legend_locations={"u": "bottom_right", "phi": "top_left"},
         nonlocal_status=nonlocal_status.inclined_plane,
+        nonlocal_si_status=nonlocal_status.inclined_plane_si,
         transient_sweep="theta",
     ),
 }
